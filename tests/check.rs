@@ -5,8 +5,11 @@
 
 mod common;
 
-use littlera::check::exercise::Exercise;
+use littlera::check::exercise::{
+    Exercise, Outcome, Outcome::Open, Outcome::Revealed, Outcome::Right,
+};
 use littlera::check::quantity::{Frame, Part, RneItem};
+use littlera::check::report::short as check_short;
 use littlera::check::{
     check, Answer, CheckOptions, JointState, Quantity, Reading, Report, Status, Units,
 };
@@ -503,6 +506,37 @@ fn inverse_kinematics_branches() {
     let arm = littlera();
     let q = [0.4, 0.9, -0.7, 0.3, 0.5];
     let target = Target::from_pose(TargetMode::PositionAxis, &arm, &q);
+    // The target's JSON as arm.ik takes it: the orientation as rotation or as rpy
+    // (what the Exercise panel composes from the IK panel's target), not both.
+    let rpy = littlera::transforms::roll_pitch_yaw(&target.rotation).to_array();
+    let p = target.position.to_array();
+    let by_rpy = Quantity::read(
+        &json!({ "kind": "ik", "target": { "mode": "position+axis", "position": p, "rpy": rpy } }),
+        "quantity",
+        &arm,
+    )
+    .unwrap();
+    let Quantity::Ik(read) = &by_rpy else {
+        panic!("{by_rpy:?}")
+    };
+    let gap = (read.rotation - target.rotation)
+        .to_cols_array()
+        .iter()
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    assert!(gap < 1e-12, "{gap}");
+    let both = Quantity::read(
+        &json!({ "kind": "ik", "target": { "mode": "position+axis", "position": p, "rpy": rpy,
+        "rotation": [1, 0, 0, 0, 1, 0, 0, 0, 1] } }),
+        "quantity",
+        &arm,
+    )
+    .unwrap_err();
+    assert!(
+        both.starts_with(
+            "quantity.target.rpy: give the orientation as rotation or as rpy, not both"
+        ),
+        "{both}"
+    );
     let all = ik::solve(
         &arm,
         &target,
@@ -886,11 +920,14 @@ fn exercise_items_are_checked_and_their_code_verifies() {
         .unwrap_err()
         .starts_with("options.units"));
     // The code: the same for the same outcome and name, another for another.
-    let right = [false, true, true, false];
+    let right = [Open, Right, Right, Open];
     let code = ex.code(&right, "Ana Li").unwrap();
-    assert_eq!(code.len(), 9);
+    assert_eq!(code.len(), 12, "{code}"); // XXXX-XXXX-YY: four items, two characters
     assert_eq!(ex.code(&right, "  ana   li ").unwrap(), code);
-    assert_ne!(ex.code(&[true, true, true, false], "Ana Li").unwrap(), code);
+    assert_ne!(
+        ex.code(&[Right, Right, Right, Open], "Ana Li").unwrap(),
+        code
+    );
     assert_ne!(ex.code(&right, "Bo").unwrap(), code);
     assert_eq!(ex.verify(&code, "Ana Li"), Some(right.to_vec()));
     assert_eq!(
@@ -908,4 +945,152 @@ fn exercise_items_are_checked_and_their_code_verifies() {
         "{summary}"
     );
     assert!(summary.ends_with(&format!("2 of 4 right. Code: {code}\n")));
+}
+
+#[test]
+fn a_revealed_item_is_in_the_code_and_never_counts_as_right() {
+    let ex = Exercise::read(&exercise_json()).unwrap();
+    let arm = ex.model().unwrap();
+    let revealed = [Right, Revealed, Open, Revealed];
+    let code = ex.code(&revealed, "Ana Li").unwrap();
+    assert_eq!(ex.verify(&code, "ana li"), Some(revealed.to_vec()));
+    // The same items right instead of revealed: another code, and the
+    // revealed code's tail cannot be edited into it (the hash no longer fits).
+    let honest = ex.code(&[Right, Right, Open, Right], "Ana Li").unwrap();
+    assert_ne!(honest, code);
+    let forged = format!("{}{}", &code[..10], &honest[10..]);
+    assert_eq!(ex.verify(&forged, "Ana Li"), None, "{forged}");
+    // Every outcome of four items has its own code, and each verifies to itself.
+    let mut codes = std::collections::BTreeSet::new();
+    for k in 0..81usize {
+        let o: Vec<Outcome> = (0..4)
+            .map(|i| Outcome::ALL[(k / 3usize.pow(i)) % 3])
+            .collect();
+        let c = ex.code(&o, "Ana Li").unwrap();
+        assert_eq!(ex.verify(&c, "Ana Li"), Some(o.clone()), "{c}");
+        codes.insert(c);
+    }
+    assert_eq!(codes.len(), 81);
+    let summary = ex.summary(&arm, &revealed, "Ana Li").unwrap();
+    assert!(
+        summary.contains("2. ⁴₅T, symbolically: revealed (does not count)\n"),
+        "{summary}"
+    );
+    assert!(
+        summary.ends_with(&format!("1 of 4 right, 2 revealed. Code: {code}\n")),
+        "{summary}"
+    );
+    // Outcomes from JSON: names, and true/false as before.
+    assert_eq!(Outcome::read(&json!("revealed"), "o").unwrap(), Revealed);
+    assert_eq!(Outcome::read(&json!(true), "o").unwrap(), Right);
+    assert_eq!(Outcome::read(&json!(false), "o").unwrap(), Open);
+    let e = Outcome::read(&json!("shown"), "outcome[1]").unwrap_err();
+    assert!(
+        e.starts_with("outcome[1]: unknown outcome \"shown\""),
+        "{e}"
+    );
+    assert!(ex
+        .code(&[Right], "Ana Li")
+        .unwrap_err()
+        .starts_with("outcome: 1 entries but the exercise has 4 items"));
+}
+
+#[test]
+fn an_exercise_check_never_gives_the_kits_value() {
+    let ex = Exercise::read(&exercise_json()).unwrap();
+    let arm = ex.model().unwrap();
+    let mut data = Data::new(&arm);
+    let s = ex.state.clone().unwrap();
+    let tau = dynamics::rnea(&arm, &mut data, &s.q, &s.qd, &s.qdd).to_vec();
+    // tau at the exercise's state, all zeros: wrong where tau is not 0, and
+    // neither the entries nor their messages hold the kit's value.
+    let r = ex
+        .check(
+            &arm,
+            &mut data,
+            2,
+            &Answer::Text("0, 0, 0, 0, 0".into()),
+            None,
+        )
+        .unwrap();
+    assert!(!r.all_right);
+    for (e, t) in r.entries.iter().zip(&tau) {
+        assert_eq!(e.expected, None);
+        let kit = check_short(t * 1e6);
+        assert!(!e.message.contains(&kit), "{} holds {kit}", e.message);
+        if e.status == Status::Wrong {
+            assert!(
+                e.message
+                    .starts_with("not the kit's value: 0 typed, at q = ("),
+                "{}",
+                e.message
+            );
+        }
+    }
+    // The same answer through arm.check's own options: the value is given.
+    let options = CheckOptions {
+        state: ex.state.clone(),
+        units: Units::Millimetre,
+        ..CheckOptions::default()
+    };
+    let quantity = &ex.items[2].quantity;
+    let open = check(
+        &arm,
+        &mut data,
+        quantity,
+        &Answer::Text("0, 0, 0, 0, 0".into()),
+        &options,
+    )
+    .unwrap();
+    let wrong = open
+        .entries
+        .iter()
+        .find(|e| e.status == Status::Wrong)
+        .unwrap();
+    assert!(
+        wrong.expected.is_some() && wrong.message.contains("expected"),
+        "{}",
+        wrong.message
+    );
+    // withhold: true does what the exercise does, for the page's own boxes.
+    let options = CheckOptions {
+        withhold: true,
+        ..options
+    };
+    let held = check(
+        &arm,
+        &mut data,
+        quantity,
+        &Answer::Text("0, 0, 0, 0, 0".into()),
+        &options,
+    )
+    .unwrap();
+    assert!(held.entries.iter().all(|e| e.expected.is_none()));
+    assert_eq!(
+        held.entries.iter().map(|e| e.status).collect::<Vec<_>>(),
+        open.entries.iter().map(|e| e.status).collect::<Vec<_>>()
+    );
+    // An IK item likewise: the branch it was compared with is not given.
+    let ik = Exercise::read(
+        &json!({ "arm": "littlera", "items": [{ "quantity": { "kind": "ik",
+        "target": { "mode": "position", "position": [0.2, 0.0, 0.1] } } }] }),
+    )
+    .unwrap();
+    let r = ik
+        .check(
+            &arm,
+            &mut data,
+            0,
+            &Answer::Text("0, 0, 0, 0, 0".into()),
+            None,
+        )
+        .unwrap();
+    assert!(r.entries.iter().all(|e| e.expected.is_none()));
+    assert!(
+        r.entries
+            .iter()
+            .any(|e| e.message.starts_with("not the kit's value: 0 typed")),
+        "{:?}",
+        r.entries
+    );
 }

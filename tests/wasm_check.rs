@@ -450,6 +450,19 @@ fn an_exercise_round_trips_and_its_code_verifies() {
         )
         .unwrap();
     assert!(all_right(&r), "{:?}", JSON::stringify(&r));
+    // A wrong answer at the state: wrong, and the kit's value is not in the report.
+    let r = back
+        .check(
+            &arm,
+            JsValue::from_f64(2.0),
+            JsValue::from_str("0, 0, 0, 0, 0"),
+            None,
+        )
+        .unwrap();
+    assert!(!all_right(&r));
+    let entries = js_sys::Array::from(&get(&r, "entries"));
+    assert_eq!(entries.length(), 5);
+    assert!(entries.iter().all(|e| get(&e, "expected").is_null()));
     // Another arm is refused.
     let other = Robot::preset(JsValue::from_str("puma560")).unwrap();
     let message = text(
@@ -467,7 +480,34 @@ fn an_exercise_round_trips_and_its_code_verifies() {
     let right = js("[false, true, true]");
     let code = back.code(right.clone(), Some("Ana Li".into())).unwrap();
     let found = back.verify(&code, Some("ana li".into())).unwrap();
-    assert_eq!(JSON::stringify(&found).unwrap(), "[false,true,true]");
+    assert_eq!(
+        JSON::stringify(&found).unwrap(),
+        r#"["open","right","right"]"#
+    );
+    // Outcomes by name, a revealed one among them: in the code and back.
+    let outcome = js(r#"["revealed", "right", "open"]"#);
+    let code = back.code(outcome.clone(), Some("Ana Li".into())).unwrap();
+    let found = back.verify(&code, Some("Ana Li".into())).unwrap();
+    assert_eq!(
+        JSON::stringify(&found).unwrap(),
+        r#"["revealed","right","open"]"#
+    );
+    let summary = back.summary(outcome, Some("Ana Li".into())).unwrap();
+    assert!(
+        summary.contains("1 of 3 right, 1 revealed. Code: "),
+        "{summary}"
+    );
+    let e = text(
+        &back
+            .code(js(r#"["right", "shown", "open"]"#), None)
+            .unwrap_err()
+            .message()
+            .into(),
+    );
+    assert!(
+        e.starts_with("outcome[1]: unknown outcome \"shown\""),
+        "{e}"
+    );
     assert_eq!(
         back.verify(&code, Some("Bo".into())).unwrap(),
         JsValue::NULL
@@ -477,7 +517,7 @@ fn an_exercise_round_trips_and_its_code_verifies() {
     // Bad arguments.
     let e = text(&back.code(js("[true]"), None).unwrap_err().message().into());
     assert!(
-        e.starts_with("right: 1 entries but the exercise has 3 items"),
+        e.starts_with("outcome: 1 entries but the exercise has 3 items"),
         "{e}"
     );
     let e = text(&Exercise::from_link("v1.@@").err().unwrap().message().into());

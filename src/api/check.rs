@@ -39,6 +39,8 @@ export interface CheckJointState { q: number[]; qd?: number[]; qdd?: number[]; }
 export interface CheckOptions {
   units?: "mm" | "m"; theta?: "joint" | "dh"; symbols?: Record<string, string | number>;
   state?: CheckJointState; samples?: number; seed?: number; tolerance?: number;
+  /** Leave the kit's values out of the report (an exercise's rule): verdicts, hints and states stay. */
+  withhold?: boolean;
 }
 /** Where an unparsed entry stopped: UTF-16 offset and length (as JS strings count), line and column. */
 export interface CheckPosition { offset: number; length: number; line: number; column: number; inEntry: boolean; }

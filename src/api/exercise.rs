@@ -8,8 +8,9 @@
 //! const same = Exercise.fromLink(location.hash);   // "#exercise=v1...." works too
 //! const arm = same.robot();
 //! same.check(arm, 0, studentAnswer).allRight;
-//! const code = same.code([true], "Ana Li");  // "K7Q2-9XMD"
-//! same.verify(code, "Ana Li");               // [true]; null for a code of another exercise or name
+//! const code = same.code(["right"], "Ana Li");  // "K7Q2-9XMD-1"
+//! same.verify(code, "Ana Li");   // ["right"]; null for a code of another exercise or name
+//! // Each item "right", "open" or "revealed": a revealed item never counts as right.
 //! ```
 
 use js_sys::Error;
@@ -21,6 +22,7 @@ use super::input::{count, fail};
 use super::Robot;
 /// The core's exercise: the description an `Exercise` wraps.
 use crate::check::exercise::Exercise as Description;
+use crate::check::exercise::Outcome;
 
 /// An exercise: the arm, the state and the items asked.
 #[wasm_bindgen]
@@ -49,32 +51,25 @@ impl Exercise {
         Ok(count(v, "index", self.exercise.items.len() as u64 - 1)? as usize)
     }
 
-    /// `right`: one boolean per item.
-    fn outcome(&self, v: &JsValue) -> Result<Vec<bool>, Error> {
+    /// `outcome`: one per item, `"right"`, `"open"` or `"revealed"` (or
+    /// `true` and `false`, for right and open).
+    fn outcome(&self, v: &JsValue) -> Result<Vec<Outcome>, Error> {
         let n = self.exercise.items.len();
-        let json = json_of(v, "right", "an array of true or false, one per item")?;
+        let expected = "an array of \"right\", \"open\" or \"revealed\", one per item";
+        let json = json_of(v, "outcome", expected)?;
         let Value::Array(items) = json else {
-            return Err(fail(
-                "right: expected an array of true or false, one per item",
-            ));
+            return Err(fail(format!("outcome: expected {expected}")));
         };
         if items.len() != n {
             return Err(fail(format!(
-                "right: {} entries but the exercise has {n} items",
+                "outcome: {} entries but the exercise has {n} items",
                 items.len()
             )));
         }
         items
             .iter()
             .enumerate()
-            .map(|(k, x)| {
-                x.as_bool().ok_or_else(|| {
-                    fail(format!(
-                        "right[{k}]: expected true or false, got {}",
-                        crate::check::fields::describe(x)
-                    ))
-                })
-            })
+            .map(|(k, x)| Outcome::read(x, &format!("outcome[{k}]")).map_err(fail))
             .collect()
     }
 }
@@ -140,7 +135,8 @@ impl Exercise {
     /// Checks the answer to item `index` (from 0) as `arm.check` does, at the
     /// exercise's state for an item at its state. `robot` must be the
     /// exercise's arm (`exercise.robot()`); `options` (units, theta, symbols)
-    /// are laid over the exercise's own, field by field.
+    /// are laid over the exercise's own, field by field. The report never
+    /// holds the kit's values (`expected` is null): they are the answers.
     #[wasm_bindgen(unchecked_return_type = "CheckReport")]
     pub fn check(
         &self,
@@ -185,36 +181,42 @@ impl Exercise {
         to_js_with_nulls(&report)
     }
 
-    /// The verification code of which items were right (one boolean per item)
-    /// for a student's name.
+    /// The verification code of each item's outcome (`"right"`, `"open"` or
+    /// `"revealed"`; `true` and `false` are right and open) for a student's name.
     pub fn code(
         &self,
-        #[wasm_bindgen(unchecked_param_type = "boolean[]")] right: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "(\"right\" | \"open\" | \"revealed\" | boolean)[]")]
+        outcome: JsValue,
         student: Option<String>,
     ) -> Result<String, Error> {
-        let right = self.outcome(&right)?;
+        let outcome = self.outcome(&outcome)?;
         self.exercise
-            .code(&right, student.as_deref().unwrap_or(""))
+            .code(&outcome, student.as_deref().unwrap_or(""))
             .map_err(fail)
     }
 
-    /// Which items a code says were right, or `null` if it is no code of this
-    /// exercise and name. See the README on what a code does and does not prove.
-    #[wasm_bindgen(unchecked_return_type = "boolean[] | null")]
+    /// Each item's outcome a code stands for (`"right"`, `"open"`,
+    /// `"revealed"`), or `null` if it is no code of this exercise and name.
+    /// See the README on what a code does and does not prove.
+    #[wasm_bindgen(unchecked_return_type = "(\"right\" | \"open\" | \"revealed\")[] | null")]
     pub fn verify(&self, code: &str, student: Option<String>) -> Result<JsValue, Error> {
-        let found = self.exercise.verify(code, student.as_deref().unwrap_or(""));
+        let found = self
+            .exercise
+            .verify(code, student.as_deref().unwrap_or(""))
+            .map(|o| o.iter().map(|x| x.name()).collect::<Vec<_>>());
         to_js_with_nulls(&found)
     }
 
-    /// The summary a student copies: each item right or not, and the code.
+    /// The summary a student copies: each item's outcome, and the code.
     pub fn summary(
         &self,
-        #[wasm_bindgen(unchecked_param_type = "boolean[]")] right: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "(\"right\" | \"open\" | \"revealed\" | boolean)[]")]
+        outcome: JsValue,
         student: Option<String>,
     ) -> Result<String, Error> {
-        let right = self.outcome(&right)?;
+        let outcome = self.outcome(&outcome)?;
         self.exercise
-            .summary(&self.model, &right, student.as_deref().unwrap_or(""))
+            .summary(&self.model, &outcome, student.as_deref().unwrap_or(""))
             .map_err(fail)
     }
 }

@@ -24,10 +24,16 @@
 //! items from being read at a glance; it hides nothing from a student who
 //! decodes it, and there is nothing to hide, since the answers are not in it.
 //!
-//! **The verification code** is a short code (`K7Q2-9XMD`, 40 bits of an FNV-1a
-//! hash) of the exercise's link, the student's name as typed and which items
-//! were checked right. The instructor's page, given the same link and name,
-//! finds which items the code stands for. What it does **not** prove: a static
+//! **A check never gives the kit's value** ([`Exercise::check`] withholds it):
+//! at the exercise's state the value is the answer, and one wrong try would
+//! print it. The verdict per entry, the hints and the state checked stay.
+//!
+//! **The verification code** (`K7Q2-9XMD-4B`) is 40 bits of an FNV-1a hash of
+//! the exercise's link, the student's name as typed and each item's
+//! [`Outcome`] (right, revealed or open), then the outcomes themselves (three
+//! items a character). The instructor's page, given the same link and name,
+//! reads which items the code stands for and checks the hash. A revealed item
+//! stays revealed: checking it afterwards never makes it right. What it does **not** prove: a static
 //! page holds no secret, so anyone who reads the kit's source can make a code
 //! for any claim. It catches a summary edited by hand, a code from another
 //! exercise or made for another name, and typing slips; for proof, ask for the
@@ -81,6 +87,59 @@ pub struct Exercise {
     pub options: CheckOptions,
     /// What is asked.
     pub items: Vec<Item>,
+}
+
+/// Where a student stands on one item.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    /// Not yet checked right, not revealed.
+    Open,
+    /// Checked right before it was revealed.
+    Right,
+    /// Its value was shown; it never counts as right.
+    Revealed,
+}
+
+impl Outcome {
+    /// Every outcome, in the order of their digits in a code.
+    pub const ALL: [Outcome; 3] = [Outcome::Open, Outcome::Right, Outcome::Revealed];
+
+    /// The outcome's name in JSON and the page: `open`, `right`, `revealed`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Outcome::Open => "open",
+            Outcome::Right => "right",
+            Outcome::Revealed => "revealed",
+        }
+    }
+
+    /// An outcome from JSON: its name, or `true` (right) and `false` (open),
+    /// as the kit took them before revealing was recorded.
+    pub fn read(v: &Value, place: &str) -> Result<Outcome, String> {
+        match v {
+            Value::Bool(true) => Ok(Outcome::Right),
+            Value::Bool(false) => Ok(Outcome::Open),
+            Value::String(s) => Outcome::ALL
+                .into_iter()
+                .find(|o| o.name() == s)
+                .ok_or_else(|| {
+                    format!("{place}: unknown outcome {s:?} (expected \"right\", \"open\" or \"revealed\")")
+                }),
+            other => Err(format!(
+                "{place}: expected \"right\", \"open\" or \"revealed\", got {}",
+                describe(other)
+            )),
+        }
+    }
+
+    fn digit(self) -> usize {
+        match self {
+            Outcome::Open => 0,
+            Outcome::Right => 1,
+            Outcome::Revealed => 2,
+        }
+    }
 }
 
 /// The prefix of the link's current format.
@@ -299,42 +358,95 @@ impl Exercise {
         } else {
             self.state.clone()
         };
+        // The kit's value is the answer: never in an exercise's report.
+        options.withhold = true;
         check(model, data, &item.quantity, answer, &options)
     }
 
-    /// The verification code for which items were right, for the student named
-    /// `student` (as typed; case and spaces do not count).
-    pub fn code(&self, right: &[bool], student: &str) -> Result<String, String> {
-        if right.len() != self.items.len() {
-            return Err(format!(
-                "right: {} entries but the exercise has {} items",
-                right.len(),
-                self.items.len()
-            ));
+    /// The verification code of each item's outcome, for the student named
+    /// `student` (as typed; case and spaces do not count): `XXXX-XXXX-YY`, the
+    /// hash, then the outcomes, three items a character.
+    pub fn code(&self, outcome: &[Outcome], student: &str) -> Result<String, String> {
+        self.fits(outcome)?;
+        let mut h = FnvHasher::with_key(self.code_prefix(CODE_V2, student));
+        for o in outcome {
+            h.write(&[b"orv"[o.digit()]]);
         }
-        let mut h = FnvHasher::with_key(self.code_prefix(student));
-        outcome(&mut h, right);
-        Ok(format_code(h.finish()))
+        let tail: String = outcome
+            .chunks(3)
+            .map(|c| {
+                let v = c.iter().rev().fold(0, |v, o| v * 3 + o.digit());
+                ALPHABET[v] as char
+            })
+            .collect();
+        Ok(format!("{}-{tail}", format_code(h.finish())))
     }
 
-    /// Which items a code says were right, or `None` if it is no code of this
-    /// exercise and student.
+    /// Each item's outcome that a code stands for, or `None` if it is no code
+    /// of this exercise and student. A code of the earlier form (`XXXX-XXXX`,
+    /// which said only right or not) still verifies, as right or open.
     #[must_use]
-    pub fn verify(&self, code: &str, student: &str) -> Option<Vec<bool>> {
-        let want = normalise_code(code)?;
-        let prefix = self.code_prefix(student);
+    pub fn verify(&self, code: &str, student: &str) -> Option<Vec<Outcome>> {
+        let chars = normalise_code(code)?;
+        let n = self.items.len();
+        if chars.len() == 8 {
+            return self.verify_v1(&chars, student);
+        }
+        if chars.len() != 8 + n.div_ceil(3) {
+            return None;
+        }
+        let mut outcome = Vec::with_capacity(n);
+        for (k, c) in chars[8..].iter().enumerate() {
+            let mut v = ALPHABET.iter().position(|a| *a as char == *c)?;
+            for _ in 0..3 {
+                if outcome.len() < n {
+                    outcome.push(Outcome::ALL[v % 3]);
+                } else if v % 3 != 0 {
+                    return None;
+                }
+                v /= 3;
+            }
+            if v != 0 || k * 3 >= n {
+                return None;
+            }
+        }
+        let want = self.code(&outcome, student).ok()?;
+        (normalise_code(&want)? == chars).then_some(outcome)
+    }
+
+    /// [`Exercise::verify`] of a code of the first form: a hash of the right
+    /// items alone, found among the 2^n outcomes.
+    fn verify_v1(&self, chars: &[char], student: &str) -> Option<Vec<Outcome>> {
+        let want: String = chars.iter().collect();
+        let prefix = self.code_prefix(CODE_V1, student);
         let n = self.items.len();
         (0..1u32 << n).find_map(|bits| {
-            let right: Vec<bool> = (0..n).map(|k| bits & (1 << k) != 0).collect();
             let mut h = FnvHasher::with_key(prefix);
-            outcome(&mut h, &right);
-            (format_code(h.finish()) == want).then_some(right)
+            for k in 0..n {
+                h.write(if bits & (1 << k) != 0 { b"1" } else { b"0" });
+            }
+            (format_code(h.finish()).replace('-', "") == want).then(|| {
+                (0..n)
+                    .map(|k| {
+                        if bits & (1 << k) != 0 {
+                            Outcome::Right
+                        } else {
+                            Outcome::Open
+                        }
+                    })
+                    .collect()
+            })
         })
     }
 
-    /// A summary the student copies: the title, each item right or not, the code.
-    pub fn summary(&self, model: &Model, right: &[bool], student: &str) -> Result<String, String> {
-        let code = self.code(right, student)?;
+    /// A summary the student copies: the title, each item's outcome, the code.
+    pub fn summary(
+        &self,
+        model: &Model,
+        outcome: &[Outcome],
+        student: &str,
+    ) -> Result<String, String> {
+        let code = self.code(outcome, student)?;
         let mut s = String::new();
         let title = if self.title.is_empty() {
             "Exercise"
@@ -346,27 +458,51 @@ impl Exercise {
             s.push_str(&format!(" — {}", student.trim()));
         }
         s.push('\n');
-        for (k, ok) in right.iter().enumerate() {
-            let mark = if *ok { "right" } else { "not yet" };
+        for (k, o) in outcome.iter().enumerate() {
+            let mark = match o {
+                Outcome::Right => "right",
+                Outcome::Open => "not yet",
+                Outcome::Revealed => "revealed (does not count)",
+            };
             s.push_str(&format!(
                 "{}. {}: {mark}\n",
                 k + 1,
                 self.item_title(k, model)
             ));
         }
+        let count = |o: Outcome| outcome.iter().filter(|x| **x == o).count();
+        let revealed = count(Outcome::Revealed);
+        let revealed = if revealed > 0 {
+            format!(", {revealed} revealed")
+        } else {
+            String::new()
+        };
         s.push_str(&format!(
-            "{} of {} right. Code: {code}\n",
-            right.iter().filter(|x| **x).count(),
-            right.len()
+            "{} of {} right{revealed}. Code: {code}\n",
+            count(Outcome::Right),
+            outcome.len()
         ));
         Ok(s)
     }
 
+    /// One outcome per item, or an error naming the counts.
+    fn fits(&self, outcome: &[Outcome]) -> Result<(), String> {
+        if outcome.len() == self.items.len() {
+            Ok(())
+        } else {
+            Err(format!(
+                "outcome: {} entries but the exercise has {} items",
+                outcome.len(),
+                self.items.len()
+            ))
+        }
+    }
+
     /// The hash state after everything but the outcome (FNV's state is its
     /// value, so every guess `verify` makes resumes from it).
-    fn code_prefix(&self, student: &str) -> u64 {
+    fn code_prefix(&self, version: &[u8], student: &str) -> u64 {
         let mut h = FnvHasher::default();
-        h.write(b"littlera-exercise-code/1\0");
+        h.write(version);
         h.write(self.link().as_bytes());
         h.write(b"\0");
         let name = student
@@ -380,11 +516,10 @@ impl Exercise {
     }
 }
 
-fn outcome(h: &mut FnvHasher, right: &[bool]) {
-    for r in right {
-        h.write(if *r { b"1" } else { b"0" });
-    }
-}
+/// The hash's first words: the code's form. The first form hashed right or
+/// not; the second each item's [`Outcome`].
+const CODE_V1: &[u8] = b"littlera-exercise-code/1\0";
+const CODE_V2: &[u8] = b"littlera-exercise-code/2\0";
 
 /// Crockford's base32: no I, L, O or U, so a code is read aloud without doubt.
 const ALPHABET: &[u8; 32] = b"0123456789ABCDEFGHJKMNPQRSTVWXYZ";
@@ -403,9 +538,9 @@ fn format_code(hash: u64) -> String {
     )
 }
 
-/// A code as typed, in the canonical form (`k7q2 9xmd` is `K7Q2-9XMD`; O reads
-/// as 0, I and L as 1), or `None` if it cannot be one.
-fn normalise_code(code: &str) -> Option<String> {
+/// A code as typed, its characters in the canonical form (`k7q2 9xmd-4b` is
+/// `K7Q29XMD4B`; O reads as 0, I and L as 1), or `None` if it cannot be one.
+fn normalise_code(code: &str) -> Option<Vec<char>> {
     let chars: Vec<char> = code
         .chars()
         .filter(|c| !c.is_whitespace() && *c != '-')
@@ -415,19 +550,55 @@ fn normalise_code(code: &str) -> Option<String> {
             c => c,
         })
         .collect();
-    if chars.len() != 8 || !chars.iter().all(|c| ALPHABET.contains(&(*c as u8))) {
-        return None;
-    }
-    Some(format!(
-        "{}-{}",
-        chars[..4].iter().collect::<String>(),
-        chars[4..].iter().collect::<String>()
-    ))
+    let valid = chars.len() >= 8
+        && chars
+            .iter()
+            .all(|c| c.is_ascii() && ALPHABET.contains(&(*c as u8)));
+    valid.then_some(chars)
 }
 
 fn arm_model(arm: &Arm) -> Result<Model, String> {
     match arm {
         Arm::Preset(name) => preset(name).map_err(|e| format!("exercise.arm: {e}")),
         Arm::Custom(m) => Ok((**m).clone()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A code the kit made before outcomes were recorded (main at b719d48,
+    /// the first form: right or not, 8 characters) still verifies.
+    #[test]
+    fn a_code_of_the_first_form_still_verifies() {
+        let ex = Exercise::read(&json!({
+            "title": "LittleRA: the wrist",
+            "arm": "littlera",
+            "state": { "q": [0.1, 0.6, -0.9, 0.3, 0.2], "qd": [0.5, -0.4, 0.3, 0.2, -0.1], "qdd": [1, -1, 0.5, 0.2, 0.3] },
+            "options": { "units": "mm" },
+            "items": [
+                { "quantity": { "kind": "link-transform", "joint": 4 }, "symbolic": true, "prompt": "Derive ³₄T" },
+                { "quantity": { "kind": "link-transform", "joint": 5 }, "symbolic": true },
+                { "quantity": { "kind": "tau" } },
+                { "quantity": { "kind": "rne", "step": 7 } }
+            ]
+        }))
+        .unwrap();
+        use Outcome::{Open, Right};
+        assert_eq!(
+            ex.verify("Q2A0-Q6GR", "Ana Li"),
+            Some(vec![Open, Right, Right, Open])
+        );
+        assert_eq!(ex.verify("Q2A0-Q6GR", "Bo"), None);
+        // Its tail is no outcome: a character past the items' digits.
+        let code = ex.code(&[Open, Right, Right, Open], "Ana Li").unwrap();
+        let last = code.chars().last().unwrap();
+        let bumped =
+            ALPHABET[ALPHABET.iter().position(|c| *c as char == last).unwrap() + 3] as char;
+        assert_eq!(
+            ex.verify(&format!("{}{bumped}", &code[..code.len() - 1]), "Ana Li"),
+            None
+        );
     }
 }

@@ -11,7 +11,7 @@
 use super::answer::{self, Answer};
 use super::eval::{Env, Var};
 use super::names::{Symbols, Vocabulary};
-use super::report::{short, At, Entry, Position, Report, Status};
+use super::report::{short, wrong_message, At, Entry, Position, Report, Status};
 use super::states::Units;
 use super::CheckOptions;
 use crate::ik::{self, wrap_angle, IkOptions, Status as IkStatus, Target};
@@ -220,12 +220,10 @@ pub fn check(
                 got: Some(values[c]),
                 at: None::<At>,
                 hint,
-                message: match (right, expected) {
-                    (true, _) => "right".to_string(),
-                    (false, Some(e)) => {
-                        format!("{} expected, {} typed", short(e), short(values[c]))
-                    }
-                    (false, None) => format!("no branch expected, {} typed", short(values[c])),
+                message: if right {
+                    "right".to_string()
+                } else {
+                    wrong_message(expected, values[c], None, options.withhold)
                 },
                 position: None,
             });

@@ -62,7 +62,7 @@ use fields::Object;
 use hints::{Context, Hint, Suspect};
 use names::{Symbols, Vocabulary};
 use quantity::{Matrix, Part};
-use report::short;
+use report::{short, wrong_message};
 use states::Sample;
 
 use crate::model::{JointType, Model};
@@ -88,6 +88,9 @@ pub struct CheckOptions {
     /// numbers, names and functions, 5e-3 (three significant figures) for an
     /// entry with a decimal number in it.
     pub tolerance: Option<f64>,
+    /// Leave the kit's values out of the report (verdicts, hints and states
+    /// stay): an exercise's check, where the value at its state is the answer.
+    pub withhold: bool,
 }
 
 impl Default for CheckOptions {
@@ -100,6 +103,7 @@ impl Default for CheckOptions {
             samples: 16,
             seed: 1,
             tolerance: None,
+            withhold: false,
         }
     }
 }
@@ -123,6 +127,7 @@ impl CheckOptions {
             "samples",
             "seed",
             "tolerance",
+            "withhold",
         ];
         let o = Object::read(v, place, &known)?;
         out.units = match o.text("units")? {
@@ -189,6 +194,15 @@ impl CheckOptions {
             }
             out.tolerance = Some(t);
         }
+        if let Some(w) = o.get("withhold") {
+            out.withhold = w.as_bool().ok_or_else(|| {
+                format!(
+                    "{}: expected true or false, got {}",
+                    o.place("withhold"),
+                    fields::describe(w)
+                )
+            })?;
+        }
         Ok(out)
     }
 
@@ -221,6 +235,9 @@ impl CheckOptions {
         }
         if let Some(t) = self.tolerance {
             v["tolerance"] = json!(t);
+        }
+        if self.withhold {
+            v["withhold"] = json!(true);
         }
         v
     }
@@ -271,9 +288,24 @@ pub fn check(
     answer: &Answer,
     options: &CheckOptions,
 ) -> Result<Report, String> {
-    if let Quantity::Ik(target) = quantity {
-        return ik_branches::check(model, data, target, answer, options);
+    let mut report = match quantity {
+        Quantity::Ik(target) => ik_branches::check(model, data, target, answer, options)?,
+        _ => check_entries(model, data, quantity, answer, options)?,
+    };
+    if options.withhold {
+        report.withhold_values();
     }
+    Ok(report)
+}
+
+/// [`check`] of a matrix or vector quantity, entry by entry.
+fn check_entries(
+    model: &Model,
+    data: &mut Data,
+    quantity: &Quantity,
+    answer: &Answer,
+    options: &CheckOptions,
+) -> Result<Report, String> {
     let symbols = Symbols::new(&options.symbols, model, "options.symbols")?;
     let title = quantity.title(model);
     let (rows, cols) = quantity.shape(model);
@@ -429,11 +461,11 @@ pub fn check(
             got: Some(t),
             at: Some(x.at(quantity)),
             hint: hint.as_ref().map(Hint::message),
-            message: format!(
-                "{} expected, {} typed, at {}",
-                short(e),
-                short(t),
-                x.describe(quantity, options.units)
+            message: wrong_message(
+                Some(e),
+                t,
+                Some(&x.describe(quantity, options.units)),
+                options.withhold,
             ),
             position: None,
         });

@@ -27,7 +27,7 @@ use crate::dynamics::{self, Breakdown, Wrench};
 use crate::ik::{Target, TargetMode};
 use crate::kinematics::{forward_kinematics, jacobian};
 use crate::model::Model;
-use crate::transforms::{rotation_from_row_major, rotation_to_row_major};
+use crate::transforms::{from_roll_pitch_yaw, rotation_from_row_major, rotation_to_row_major};
 use crate::Data;
 
 /// A frame of a chain: 0 the base, i frame i, or the tool.
@@ -605,7 +605,9 @@ fn frame(v: &Value, place: &str, n: u64) -> Result<Frame, String> {
     }
 }
 
-/// An IK target from JSON: `{ mode, position, rotation?, positionWeight?, orientationWeight? }`.
+/// An IK target from JSON: `{ mode, position, rotation? | rpy?, positionWeight?,
+/// orientationWeight? }`, as `arm.ik` takes it: the orientation as `rotation`
+/// (9 numbers, row-major) or `rpy` (roll, pitch, yaw, rad, Craig (2.64)), not both.
 fn target(v: &Value, place: &str) -> Result<Target, String> {
     use super::fields::{number, numbers};
     let o = Object::read(
@@ -615,6 +617,7 @@ fn target(v: &Value, place: &str) -> Result<Target, String> {
             "mode",
             "position",
             "rotation",
+            "rpy",
             "positionWeight",
             "orientationWeight",
         ],
@@ -634,17 +637,27 @@ fn target(v: &Value, place: &str) -> Result<Target, String> {
         &o.place("position"),
         Some(3),
     )?;
-    let rotation = match o.get("rotation") {
-        Some(r) => {
+    let rotation = match (o.get("rotation"), o.get("rpy")) {
+        (Some(_), Some(_)) => {
+            return Err(format!(
+                "{}: give the orientation as rotation or as rpy, not both",
+                o.place("rpy")
+            ))
+        }
+        (Some(r), None) => {
             let m = numbers(r, &o.place("rotation"), Some(9))?;
             let mut a = [0.0; 9];
             a.copy_from_slice(&m);
             rotation_from_row_major(&a)
         }
-        None if mode == TargetMode::Position => glam::DMat3::IDENTITY,
-        None => {
+        (None, Some(r)) => {
+            let m = numbers(r, &o.place("rpy"), Some(3))?;
+            from_roll_pitch_yaw(glam::DVec3::new(m[0], m[1], m[2]))
+        }
+        (None, None) if mode == TargetMode::Position => glam::DMat3::IDENTITY,
+        (None, None) => {
             return Err(format!(
-                "{}: missing (9 numbers, row-major; needed for mode {mode_name:?})",
+                "{}: missing (9 numbers, row-major, or rpy: [roll, pitch, yaw]; needed for mode {mode_name:?})",
                 o.place("rotation")
             ))
         }

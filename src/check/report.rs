@@ -24,6 +24,39 @@ pub struct Report {
     pub notes: Vec<String>,
 }
 
+impl Report {
+    /// The report without the kit's values: every entry's `expected` gone
+    /// (the messages of wrong entries were made without it, see
+    /// [`wrong_message`]). What an exercise's check gives: at the exercise's
+    /// state the kit's value *is* the answer, so one wrong try would show it.
+    pub fn withhold_values(&mut self) {
+        for e in &mut self.entries {
+            e.expected = None;
+        }
+    }
+}
+
+/// The line of a wrong entry: the kit's value and the typed one, and where
+/// (`at`, if the check has a state to name). With `withhold` the kit's value
+/// is left out (an exercise's check: [`Report::withhold_values`]).
+#[must_use]
+pub fn wrong_message(
+    expected: Option<f64>,
+    typed: f64,
+    at: Option<&str>,
+    withhold: bool,
+) -> String {
+    let what = match (withhold, expected) {
+        (true, _) => format!("not the kit's value: {} typed", short(typed)),
+        (false, Some(e)) => format!("{} expected, {} typed", short(e), short(typed)),
+        (false, None) => format!("no branch expected, {} typed", short(typed)),
+    };
+    match at {
+        Some(at) => format!("{what}, at {at}"),
+        None => what,
+    }
+}
+
 /// Right, wrong or unparsed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]

@@ -21,6 +21,9 @@ mkdirSync(ART, { recursive: true });
 /** The right ³₄T of LittleRA in the document's reading (θ₄ the joint variable, its −90° offset inside), mm. */
 const RIGHT_T34 = String.raw`\begin{pmatrix} s\theta_4 & c\theta_4 & 0 & 95 \\ c\theta_4 & -s\theta_4 & 0 & 0 \\ 0 & 0 & -1 & 0 \\ 0 & 0 & 0 & 1 \end{pmatrix}`;
 
+/** Resolves after two animation frames: a view drawn on demand has drawn what the last change asked. */
+const afterFrames = (page) => page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+
 /** The (row, col) of every entry a report marks other than right. */
 const flagged = (box) => box.locator('td.entry:not([data-status="right"])').evaluateAll((tds) =>
   tds.map((td) => [Number(td.dataset.row), Number(td.dataset.col), td.dataset.status]));
@@ -137,27 +140,34 @@ for (const backend of BACKENDS) {
       const state = await page.evaluate(() => window.littlera.state);
       assert.equal(state.exercise, link.split("exercise=")[1]);
       assert.deepEqual(state.q, expectedState.q, "the exercise's state");
-      assert.deepEqual(state.hidden.filter((h) => h.startsWith("f:")), ["f:4"]);
+      assert.deepEqual(state.hidden.filter((h) => h.startsWith("f:")).sort(), ["f:3", "f:4"], "⁴f₄, and ³f₃ which takes it as a term");
       assert.equal(state.hidden.filter((h) => h.startsWith("tau:")).length, 5, "every τ vector hidden");
       assert.equal(await page.locator("#panel-exercise").getAttribute("open"), "", "the exercise opens first");
       const items = page.locator("#exercise-body li.exercise-item");
       assert.equal(await items.count(), 3);
       const item = (k) => items.nth(k);
 
-      // Hidden: ³₄T beside joint 4, ⁴f₄'s terms at step 7, τ's readout and chart; n₄ shown.
+      // Hidden: ³₄T beside joint 4, ⁴f₄'s terms at step 7, τ's readout and chart, ⁴n₄ (τ₄ is its z).
       await page.evaluate(() => window.littlera.set({ joint: 4, step: 7 }, "test"));
       const hidden = (sel) => page.locator(`${sel} .hidden-answer`).count();
       assert.equal(await hidden('#kin-link [data-part="link-matrix"]'), 1, "³₄T hidden");
       assert.equal(await hidden('#dyn-body section.eq[data-quantity="f"][data-link="4"]'), 1, "⁴f₄ hidden");
       assert.equal(await page.locator('#dyn-body section.eq[data-quantity="f"][data-link="4"]').getAttribute("data-value"), null);
-      assert.equal(await hidden('#dyn-body section.eq[data-quantity="n"][data-link="4"]'), 0, "⁴n₄ is not asked");
+      assert.equal(await hidden('#dyn-body section.eq[data-quantity="n"][data-link="4"]'), 1, "τ₄ is ⁴n₄'s z: hidden while τ is open");
+      assert.equal(await hidden('#dyn-body section.eq[data-quantity="F"][data-link="4"]'), 0, "⁴F₄ is not asked");
       assert.equal(await hidden('#dyn-body [data-part="tau"]'), 1, "τ hidden");
       assert.equal(await page.locator('#dyn-body [data-part="tau"] [data-si]').count(), 0);
-      // The view at step 7: ⁴n₄ labelled, ⁴f₄ and τ₄ not.
-      await page.waitForFunction(() => [...document.querySelectorAll("#view .labels .label")].some((l) => /^⁴n₄/.test(l.textContent)));
-      const labels = await page.evaluate(() => [...document.querySelectorAll("#view .labels .label")].map((l) => l.textContent));
-      assert.ok(!labels.some((l) => /^⁴f₄/.test(l) || /^τ/.test(l)), `the 3D labels: ${labels}`);
-      assert.ok(labels.some((l) => /^⁴n₄/.test(l)), `the 3D labels: ${labels}`);
+      // The view at step 7 (inward, link 4): ⁴f₄, ⁴n₄ and τ₄ all hidden, so none labelled;
+      // at step 4 (outward, link 4) ⁴F₄ and ⁴N₄ are.
+      const labelsNow = () => page.evaluate(() => [...document.querySelectorAll("#view .labels .label")].map((l) => l.textContent));
+      await afterFrames(page);
+      let labels = await labelsNow();
+      assert.ok(!labels.some((l) => /^⁴f₄|^⁴n₄|^τ/.test(l)), `the 3D labels: ${labels}`);
+      await page.evaluate(() => window.littlera.set({ step: 4 }, "test"));
+      await page.waitForFunction(() => [...document.querySelectorAll("#view .labels .label")].some((l) => /^⁴F₄/.test(l.textContent)));
+      labels = await labelsNow();
+      assert.ok(labels.some((l) => /^⁴N₄/.test(l)), `the 3D labels: ${labels}`);
+      await page.evaluate(() => window.littlera.set({ step: 7 }, "test"));
       await page.screenshot({ path: `${ART}coursework-student-${backend}.png`, fullPage: false });
 
       // Item 1: the document's ³₄T is wrong (at (3,3)); still hidden. The right one: right, shown.
@@ -227,12 +237,102 @@ for (const backend of BACKENDS) {
       await compose.locator('[data-part="verify-code"]').fill(code.toLowerCase());
       await compose.locator('[data-action="verify"]').click();
       await teacher.waitForFunction(() => document.querySelector('#exercise-body [data-part="verify-status"]').textContent !== "");
-      assert.equal(await compose.locator('[data-part="verify-status"]').textContent(), "The code stands for 2 of 3 items right (items 1, 2).");
+      assert.equal(await compose.locator('[data-part="verify-status"]').textContent(), "The code stands for 2 of 3 items right (items 1, 2); 1 revealed, not counted (item 3).");
       await compose.locator('[data-part="verify-name"]').fill("Someone Else");
       await compose.locator('[data-action="verify"]').click();
       await teacher.waitForFunction(() => /Not a code/.test(document.querySelector('#exercise-body [data-part="verify-status"]').textContent));
       assert.deepEqual(teacherErrors, []);
       await teacher.close();
+    });
+
+    test("every item kind composed and taken: the page works, no check prints the kit's value, no open answer is on the page", async () => {
+      const { page: teacher, errors: teacherErrors } = await openPage(browser,
+        `${server.url}index.html#v=2&model=littlera&q=20,60,-40,30,45&qd=30,-20,40,15,-25&qdd=60,40,-50,30,20&step=7`);
+      await teacher.locator("#panel-exercise > summary").click();
+      const compose = teacher.locator("#exercise-body");
+      // Every kind, each part of a chain, and every Newton-Euler quantity, in two exercises (16 items at most each).
+      const structural = [
+        { kind: "link-transform", joint: "2" },
+        { kind: "transform", from: "0", to: "5", symbolic: false },
+        { kind: "transform", from: "0", to: "3", part: "rotation" },
+        { kind: "transform", from: "1", to: "tool", part: "position", symbolic: false },
+        { kind: "jacobian", symbolic: false },
+        { kind: "jacobian", column: "3" },
+        { kind: "rne", quantity: "f", link: "4", symbolic: false },
+        { kind: "tau", symbolic: false },
+        { kind: "gravity", symbolic: false },
+        { kind: "mass-matrix", symbolic: false },
+        { kind: "ik" },
+      ];
+      const newtonEuler = ["omega", "v", "vc", "omegadot", "vdot", "vcdot", "F", "N", "f", "n", "tau"]
+        .map((quantity, k) => ({ kind: "rne", quantity, link: String(1 + (k % 5)), symbolic: false }));
+      const links = [];
+      for (const list of [structural, newtonEuler]) {
+        for (const item of list) {
+          await compose.locator('[data-action="compose-kind"]').selectOption(item.kind);
+          for (const p of ["joint", "from", "to", "part", "column", "quantity", "link"]) {
+            if (item[p] !== undefined) await compose.locator(`[data-param="${p}"]`).selectOption(item[p]);
+          }
+          if (item.symbolic === false) await compose.locator('[data-param="symbolic"]').uncheck();
+          await compose.locator('[data-action="add-item"]').click();
+        }
+        assert.equal(await compose.locator('[data-part="compose-items"] li').count(), list.length);
+        await compose.locator('[data-part="compose-status"]').evaluate((e) => { e.textContent = ""; });
+        await compose.locator('[data-action="make-link"]').click();
+        await teacher.waitForFunction(() => document.querySelector('#exercise-body [data-part="compose-status"]').textContent !== "");
+        assert.equal(await compose.locator('[data-part="compose-status"]').getAttribute("class"), "status good",
+          await compose.locator('[data-part="compose-status"]').textContent());
+        links.push(await compose.locator('[data-part="exercise-link"]').inputValue());
+        while (await compose.locator('[data-action="remove-item"]').count()) await compose.locator('[data-action="remove-item"]').first().click();
+      }
+      assert.deepEqual(teacherErrors, []);
+      await teacher.close();
+
+      for (const [k, link] of links.entries()) {
+        const { page, errors } = await openPage(browser, link);
+        const items = page.locator("#exercise-body li.exercise-item");
+        const n = [structural, newtonEuler][k].length;
+        assert.equal(await items.count(), n);
+        // The state, stated with its units.
+        assert.match(await page.locator('#exercise-body [data-part="exercise-state"]').textContent(),
+          /q = \(20\.0°, 60\.0°, −40\.0°, 30\.0°, 45\.0°\), q̇ = \(30\.0 °\/s, .*\), q̈ = \(60\.0 °\/s², /);
+        // Every step of the stepper, every panel drawn: the hidden values nowhere.
+        const desc = JSON.parse(Buffer.from(link.split("exercise=v1.")[1], "base64url").toString());
+        // Every box open (a closed <details> is not in innerText): the frames' origins, M(q) and g(q) drawn too.
+        await page.evaluate(() => document.querySelectorAll("details").forEach((d) => { d.open = true; }));
+        for (let step = 1; step <= 10; step++) {
+          await page.evaluate((st) => window.littlera.set({ step: st, joint: 1 + (st % 5) }, "test"), step);
+          // The 3D labels are drawn with the next animation frame.
+          await afterFrames(page);
+          const leaks = await page.evaluate(findLeaks, desc);
+          assert.deepEqual(leaks, [], `exercise ${k + 1}, step ${step}: hidden values on the page`);
+        }
+        // Each item checked with a wrong answer: wrong, and no kit's value beside it.
+        for (let i = 0; i < n; i++) {
+          const item = items.nth(i);
+          await item.locator('[data-part="answer"]').fill(desc.items[i].quantity.kind === "ik" ? "9, 9, 9, 9, 9" : "0");
+          await item.locator('[data-part="report"]').evaluate((r) => { r.innerHTML = ""; });
+          await item.locator('button[data-action="check"]').click();
+          await item.locator('[data-part="verdict"], [data-part="check-error"]').first().waitFor();
+          assert.equal(await item.locator('[data-part="check-error"]').count(), 0, `item ${i + 1}`);
+          assert.equal(await item.locator('[data-part="verdict"]').getAttribute("data-all-right"), "false", `item ${i + 1}`);
+          assert.equal(await item.locator(".values").count(), 0, `item ${i + 1}: the kit's value printed`);
+          assert.equal(await item.getAttribute("data-status"), "open");
+        }
+        assert.deepEqual(await page.evaluate(findLeaks, desc), [], `exercise ${k + 1} after the checks`);
+        // The page's own "Check my derivation" boxes follow the exercise's rule.
+        const dyn = page.locator("#dyn-check");
+        await dyn.locator(".check-box").evaluate((d) => { d.open = true; }); // opened above with every box
+        await dyn.locator('[data-option="at-state"]').check();
+        await dyn.locator('select[data-action="check-what"]').selectOption({ index: 0 });
+        await dyn.locator('[data-part="answer"]').fill("0, 0, 0");
+        await dyn.locator('button[data-action="check"]').click();
+        await dyn.locator('[data-part="verdict"]').waitFor();
+        assert.equal(await dyn.locator(".values").count(), 0, "the Dynamics panel's box prints no kit's value");
+        await page.screenshot({ path: `${ART}coursework-every-kind-${k + 1}-${backend}.png`, fullPage: false });
+        assert.deepEqual(errors, [], `exercise ${k + 1}`);
+        await page.close();
+      }
     });
 
     test("a damaged exercise link says so and leaves the page working", async () => {
@@ -245,4 +345,86 @@ for (const backend of BACKENDS) {
       await page.close();
     });
   });
+}
+
+/**
+ * In the page: the hidden values of exercise `desc`'s items at the page's
+ * state (SI, and lengths in mm) that can be read anywhere on it: its text,
+ * the 3D labels, the attributes a panel keeps values in. A number printed
+ * with 4 or more significant figures counts as the value if it is the value
+ * rounded so. Values of the state itself, the model's constants, 0 and ±1
+ * are left out (shown for what they are).
+ */
+function findLeaks(desc) {
+  const { robot, state } = window.littlera;
+  const n = robot.dof;
+  const fk = robot.fk(state.q);
+  const rne = robot.rne(state.q, state.qd, state.qdd);
+  const flat = (m) => (Array.isArray(m[0]) ? m.flat() : Array.from(m));
+  const hidden = [];
+  const add = (what, values) => flat(values).forEach((v) => hidden.push({ what, v }));
+  const frame = (f) => (f === "tool" ? fk.tool : f === 0 ? [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1] : fk.frames[f - 1]);
+  const inv = (T) => {
+    // The inverse of a row-major rigid transform: [Rᵀ, -Rᵀp].
+    const R = [[T[0], T[1], T[2]], [T[4], T[5], T[6]], [T[8], T[9], T[10]]];
+    const p = [T[3], T[7], T[11]];
+    const out = [];
+    for (let r = 0; r < 3; r++) out.push(R[0][r], R[1][r], R[2][r], -(R[0][r] * p[0] + R[1][r] * p[1] + R[2][r] * p[2]));
+    return out.concat([0, 0, 0, 1]);
+  };
+  const mul = (A, B) => Array.from({ length: 16 }, (_, k) => [0, 1, 2, 3].reduce((s, j) => s + A[4 * Math.floor(k / 4) + j] * B[4 * j + (k % 4)], 0));
+  for (const item of desc.items) {
+    const q = item.quantity;
+    if (item.symbolic || q.kind === "ik" || q.kind === "link-transform") continue;
+    if (q.kind === "transform") {
+      const T = mul(inv(frame(q.from)), frame(q.to));
+      const at = { rotation: [0, 1, 2, 4, 5, 6, 8, 9, 10], position: [3, 7, 11] }[q.part] ?? [...Array(12).keys()];
+      add(`${q.from}T${q.to}`, at.map((k) => T[k]));
+    }
+    if (q.kind === "jacobian") add("J", robot.jacobian(state.q));
+    if (q.kind === "tau") add("τ", rne.tau);
+    if (q.kind === "gravity") add("g", robot.gravity(state.q));
+    if (q.kind === "mass-matrix") add("M", robot.massMatrix(state.q));
+    if (q.kind === "rne") {
+      const st = rne.steps.find((x) => x.quantity === q.quantity && x.link === q.link);
+      add(`${q.quantity}${q.link}`, st.value);
+    }
+  }
+  const model = robot.model();
+  // The D-H panel shows each link transform in numbers: the sines and cosines of θᵢ are on the page for what they are.
+  const angles = state.q.flatMap((x, i) => [x, x + (model.joints[i].theta ?? 0)]);
+  const given = [...state.q, ...state.qd, ...state.qdd, ...JSON.stringify(model).match(/-?\d+\.?\d*(e-?\d+)?/g).map(Number),
+    ...angles.flatMap((a) => [Math.sin(a), Math.cos(a), -Math.sin(a), -Math.cos(a)]),
+    // Gravity, shown as the base's acceleration ⁰v̇₀ (Craig section 6.5).
+    ...(model.gravity ?? [0, 0, -9.81]).flatMap((g) => [g, -g])];
+  const plain = (v) => Math.abs(v) < 1e-3 || Math.abs(Math.abs(v) - 1) < 1e-9 ||
+    given.some((g) => Math.abs(g - v) <= 1e-9 * Math.max(1, Math.abs(v)) || Math.abs(g * 180 / Math.PI - v) < 1e-9);
+  const candidates = hidden.filter((h) => !plain(h.v));
+  // Every number on the page: the text (the 3D labels are text in #view), and values kept in attributes.
+  const texts = [document.body.innerText, ...[...document.querySelectorAll("input, textarea")].map((i) => i.value)];
+  for (const el of document.querySelectorAll("[data-si], [data-value], [title], [aria-label]")) {
+    for (const a of ["data-si", "data-value", "title", "aria-label"]) if (el.hasAttribute(a)) texts.push(el.getAttribute(a));
+  }
+  const SUP = { "⁰": "0", "¹": "1", "²": "2", "³": "3", "⁴": "4", "⁵": "5", "⁶": "6", "⁷": "7", "⁸": "8", "⁹": "9", "⁻": "-" };
+  const numbers = [];
+  for (const text of texts) {
+    const re = /[-−]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?(\s*×\s*10([⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+))?/g;
+    for (const m of text.matchAll(re)) {
+      const mantissa = m[1];
+      const digits = mantissa.replace(".", "").replace(/^0+/, "").length;
+      if (digits < 4) continue;
+      let x = Number(m[0].split("×")[0].replace("−", "-"));
+      if (m[4]) x *= 10 ** Number([...m[4]].map((c) => SUP[c]).join(""));
+      numbers.push({ x, digits, text: m[0] });
+    }
+  }
+  const leaks = [];
+  for (const h of candidates) {
+    for (const scale of [1, 1000]) {
+      const v = h.v * scale;
+      const hit = numbers.find((p) => Number(v.toPrecision(Math.min(p.digits, 15))) === p.x);
+      if (hit) leaks.push(`${h.what} = ${h.v} shown as ${hit.text}`);
+    }
+  }
+  return [...new Set(leaks)];
 }

@@ -71,16 +71,27 @@ for (const backend of BACKENDS) {
       const el = page.locator("#ex");
       const state = await el.evaluate((e) => e.state);
       assert.deepEqual(state.q, STATE.q, "the exercise's state");
-      assert.deepEqual([...state.hidden].sort(), ["f:4", "tau:1", "tau:2", "tau:3", "tau:4", "tau:5"]);
+      // ⁴f₄ with the steps that take it as a term (³f₃, ³n₃); every τᵢ with ⁱnᵢ, whose z it is, and ⁱ⁻¹nᵢ₋₁.
+      assert.deepEqual([...state.hidden].sort(), ["f:3", "f:4", "n:1", "n:2", "n:3", "n:4", "n:5",
+        "tau:1", "tau:2", "tau:3", "tau:4", "tau:5"]);
       const items = el.locator("li.exercise-item");
       assert.equal(await items.count(), 3);
       assert.match(await items.nth(0).locator('[data-part="item-title"]').textContent(), /³₄T, symbolically/);
       // Hidden in the readout (τ) and the panel (⁴f₄'s terms), and in the 3D labels.
       assert.equal(await el.locator('[part="readout"] [data-part="tau-readout"] .hidden-answer').count(), 1);
       assert.equal(await el.locator('section.eq[data-quantity="f"][data-link="4"] .hidden-answer').count(), 1);
-      assert.equal(await el.locator('section.eq[data-quantity="n"][data-link="4"] .hidden-answer').count(), 0);
-      const labels = await el.evaluate((e) => [...e.shadowRoot.querySelectorAll(".labels .label")].map((l) => l.textContent));
-      assert.ok(!labels.some((l) => /^⁴f₄|^τ/.test(l)) && labels.some((l) => /^⁴n₄/.test(l)), `labels: ${labels}`);
+      assert.equal(await el.locator('section.eq[data-quantity="n"][data-link="4"] .hidden-answer').count(), 1, "τ₄ is ⁴n₄'s z");
+      assert.equal(await el.locator('section.eq[data-quantity="F"][data-link="4"] .hidden-answer').count(), 0, "⁴F₄ is not asked");
+      // The 3D labels at step 7 (inward, link 4): none of ⁴f₄, ⁴n₄, τ₄; at step 4, ⁴F₄.
+      const labelsOf = () => el.evaluate((e) => [...e.shadowRoot.querySelectorAll(".labels .label")].map((l) => l.textContent));
+      let labels = await labelsOf();
+      assert.ok(!labels.some((l) => /^⁴f₄|^⁴n₄|^τ/.test(l)), `labels: ${labels}`);
+      await el.evaluate((e) => e.setAttribute("step", "4"));
+      await page.waitForFunction(() => [...document.querySelector("#ex").shadowRoot.querySelectorAll(".labels .label")].some((l) => /^⁴F₄/.test(l.textContent)));
+      await el.evaluate((e) => e.setAttribute("step", "7"));
+      await page.waitForFunction(() => ![...document.querySelector("#ex").shadowRoot.querySelectorAll(".labels .label")].some((l) => /^⁴F₄/.test(l.textContent)));
+      labels = await labelsOf();
+      assert.ok(!labels.some((l) => /^⁴f₄|^⁴n₄|^τ/.test(l)), `labels: ${labels}`);
       assert.match(await el.locator('[data-part="exercise-progress"]').textContent(), /0 of 3 right/);
 
       // Item 1 wrong (the document's), then right; item 2 in numbers; item 3 revealed.
@@ -94,14 +105,23 @@ for (const backend of BACKENDS) {
       });
       assert.equal(await checkItem(items.nth(1), f4.map((x) => x.toPrecision(12)).join("\n")), "true");
       await page.waitForFunction(() => !document.querySelector("#ex").state.hidden.includes("f:4"));
+      // A wrong number at the state: right or wrong, never the kit's value.
+      assert.equal(await checkItem(items.nth(2), "0, 0, 0, 0, 0"), "false");
+      assert.equal(await items.nth(2).locator(".values").count(), 0, "no (the kit: …) beside a wrong entry");
+      assert.match(await items.nth(2).locator(".check-details .message").first().textContent(), /^not the kit's value: 0 typed/);
       assert.equal(await el.locator('section.eq[data-quantity="f"][data-link="4"] .hidden-answer').count(), 0);
       await items.nth(2).locator('button[data-action="reveal"]').click();
       await items.nth(2).locator('[data-part="revealed-value"]').waitFor();
       await page.waitForFunction(() => document.querySelector("#ex").state.hidden.length === 0);
       assert.equal(await el.locator('[part="readout"] .hidden-answer').count(), 0);
-      assert.match(await el.locator('[data-part="exercise-progress"]').textContent(), /2 of 3 right/);
+      assert.match(await el.locator('[data-part="exercise-progress"]').textContent(), /2 of 3 right, 1 revealed/);
+      // Revealed, then checked right: still revealed, and the code says so.
+      const tau = await el.evaluate((e) => e.robot.rne(e.state.q, e.state.qd, e.state.qdd).tau);
+      assert.equal(await checkItem(items.nth(2), tau.map((x) => x.toPrecision(12)).join(", ")), "true");
+      assert.equal(await items.nth(2).getAttribute("data-status"), "revealed");
+      assert.equal(await items.nth(2).locator('[data-part="revealed-note"]').count(), 1);
       await el.locator('[data-part="student"]').fill("Ana Li");
-      await page.waitForFunction(() => /2 of 3 right\. Code: [0-9A-Z]{4}-[0-9A-Z]{4}/.test(
+      await page.waitForFunction(() => /2 of 3 right, 1 revealed\. Code: [0-9A-Z]{4}-[0-9A-Z]{4}-[0-9A-Z]/.test(
         document.querySelector("#ex").shadowRoot.querySelector('[data-part="summary-text"]').value));
       await widgetShot(page, "#ex", `widget-exercise-${backend}.png`);
       await assertAxeClean(page, `the exercise widget (${backend})`);

@@ -82,11 +82,19 @@ export class PanelHost {
     for (const i of this.instances) i.panel.build(i.root, i.ctx);
   }
 
-  /** Updates every panel's values, after `refresh()`. */
+  /**
+   * Updates every panel's values, after `refresh()`. A panel that throws is
+   * reported and the rest still draw; the exercise's hiding (`finish`) runs
+   * whatever happened, so a fault never shows an answer.
+   */
   update() {
     for (const i of this.instances) {
-      i.panel.update(i.root, i.ctx);
-      focusableScrolls(i.root);
+      try {
+        i.panel.update(i.root, i.ctx);
+        focusableScrolls(i.root);
+      } catch (e) {
+        console.error(`panel ${i.name}:`, e);
+      }
     }
     this.finish();
   }

@@ -195,6 +195,8 @@ async function check(root, ctx) {
   try {
     const { text, options } = readForm(box);
     if (ctx.local.atState) options.state = { q: ctx.state.q, qd: ctx.state.qd, qdd: ctx.state.qdd };
+    // With an exercise open, the page's boxes follow its rule: right or wrong, never the kit's value.
+    if (ctx.state.exercise) options.withhold = true;
     const robot = await extraRobot(ctx.robot.toJson());
     html = reportHtml(robot.check(c.quantity, text, options), ctx.t);
   } catch (e) {

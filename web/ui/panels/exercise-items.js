@@ -44,7 +44,7 @@ export function exerciseRobot(mod, desc) {
 export function exerciseStart(desc, state, rules, robot, keep) {
   const s = keep ? state : rules.fit(withExerciseState(state, desc)).state;
   const steps = robot.rne(s.q, s.qd, s.qdd).steps;
-  return { ...s, hidden: hiddenOf(desc, desc.items.map(() => true), steps, s.q.length).vectors };
+  return { ...s, hidden: hiddenOf(desc, desc.items.map(() => true), steps, robot.model().joints).vectors };
 }
 
 /** The exercise's state over `state` (its q, q̇, q̈, SI), when it gives one. */
@@ -99,37 +99,82 @@ export function itemTitle(item, t, rneSteps, desc = { state: true }) {
 }
 
 /**
+ * The Newton-Euler steps whose terms use link `i`'s `quantity` (Craig
+ * (6.45)-(6.53)): shown, each would give it away as one of its terms.
+ */
+function consumers(quantity, i, joints) {
+  const sliding = joints[i - 1]?.type === "prismatic";
+  return {
+    // A sliding joint's own v̇ᵢ has 2 ⁱωᵢ × ḋᵢ Ẑᵢ (Craig (6.47)'s prismatic form).
+    omega: [["omega", i + 1], ["omegadot", i + 1], ["v", i + 1], ["vc", i], ["vdot", i + 1], ["vcdot", i], ["N", i],
+      ...(sliding ? [["vdot", i]] : [])],
+    v: [["v", i + 1], ["vc", i]],
+    omegadot: [["omegadot", i + 1], ["vdot", i + 1], ["vcdot", i], ["N", i]],
+    vdot: [["vdot", i + 1], ["vcdot", i]],
+    vcdot: [["F", i]],
+    F: [["f", i], ["n", i]],
+    N: [["n", i]],
+    f: [["f", i - 1], ["n", i - 1], ...(sliding ? [["tau", i]] : [])],
+    n: [["n", i - 1], ...(sliding ? [] : [["tau", i]])],
+  }[quantity] ?? [];
+}
+
+/**
+ * The quantities that hold link `i`'s `quantity` whole: τᵢ is the z component
+ * of ⁱnᵢ (of ⁱfᵢ for a sliding joint), Craig (6.53); ⁱFᵢ = m ⁱv̇_Cᵢ (6.49).
+ */
+function holders(quantity, i, joints) {
+  if (quantity === "tau") return [[joints[i - 1]?.type === "prismatic" ? "f" : "n", i]];
+  if (quantity === "vcdot") return [["F", i]];
+  if (quantity === "F") return [["vcdot", i]];
+  return [];
+}
+
+/**
  * What the page hides while the items `open` (booleans) are open: `keys`, the
  * panels' parts (link:4, fk, jacobian, rne:f:4, tauReadout, gravity, mass,
  * ik), and `vectors`, the Newton-Euler vectors the 3D view leaves out
  * (PageState.hidden: "f:4", "tau:2"). `rneSteps` is the breakdown's steps
- * (arm.rne's), for an item asking for step k.
+ * (arm.rne's), for an item asking for step k; `joints` the model's joints.
+ *
+ * A Newton-Euler quantity asked is hidden with what holds it whole (τᵢ inside
+ * ⁱnᵢ) and with the steps one further that take it as a term (³f₃ has
+ * ³₄R ⁴f₄ among its terms), so no neighbouring step shows it.
  */
-export function hiddenOf(desc, open, rneSteps, n) {
+export function hiddenOf(desc, open, rneSteps, joints) {
+  const n = joints.length;
   const keys = new Set();
   const vectors = [];
   const vector = (quantity, link) => {
+    if (link < 1 || link > n) return;
     keys.add(`rne:${quantity}:${link}`);
     if (!vectors.includes(`${quantity}:${link}`)) vectors.push(`${quantity}:${link}`);
+    if (quantity === "tau") keys.add("tauReadout");
+  };
+  const asked = (quantity, link) => {
+    const whole = [[quantity, link], ...holders(quantity, link, joints)];
+    for (const [q, i] of whole) {
+      vector(q, i);
+      for (const [c, k] of consumers(q, i, joints)) vector(c, k);
+    }
   };
   desc.items.forEach((item, k) => {
     if (!open[k]) return;
     const q = item.quantity;
     if (q.kind === "link-transform") keys.add(`link:${q.joint}`);
-    else if (q.kind === "transform") keys.add("fk");
-    else if (q.kind === "jacobian") keys.add("jacobian");
+    else if (q.kind === "transform") {
+      // The frames' origins and the Jacobian's columns (z axes, Craig (5.110)) hold the chain's parts.
+      keys.add("fk");
+      keys.add("jacobian");
+    } else if (q.kind === "jacobian") keys.add("jacobian");
     else if (q.kind === "gravity") keys.add("gravity");
     else if (q.kind === "mass-matrix") keys.add("mass");
     else if (q.kind === "ik") keys.add("ik");
     else if (q.kind === "tau") {
-      keys.add("tauReadout");
-      for (let i = 1; i <= n; i++) vector("tau", i);
+      for (let i = 1; i <= n; i++) asked("tau", i);
     } else if (q.kind === "rne") {
       const st = q.step ? rneSteps[q.step - 1] : q;
-      if (st) {
-        vector(st.quantity, st.link);
-        if (st.quantity === "tau") keys.add("tauReadout");
-      }
+      if (st) asked(st.quantity, st.link);
     }
   });
   return { keys, vectors };
@@ -138,7 +183,7 @@ export function hiddenOf(desc, open, rneSteps, n) {
 /** Where each key's values are in the panels (selectors in the panels' own markup). */
 const PLACES = {
   fk: ['[data-part="tool-matrix"]', '[data-part="tool-position"]', '[data-part="tool-rpy"]', '[data-part="tool-approach"]',
-    '[data-part="origins-box"]', '[data-part="tool-point"]'],
+    '[data-part="origins"]', '[data-part="tool-point"]'],
   jacobian: ['[data-part="jacobian"]'],
   tauReadout: ['[data-part="tau"]', '[data-part="tau-chart"]', '[data-part="tau-readout"]'],
   gravity: ['[data-part="gravity-vector"]'],
@@ -150,7 +195,9 @@ const PLACES = {
  * Hides the values of `keys` in every root (the panels, a widget's readout):
  * each place is emptied and says it is hidden; a Newton-Euler step's terms
  * and its value go, its heading stays. A panel draws its values again on its
- * next update, so revealing is one more update.
+ * next update, so revealing is one more update. Each place is an element its
+ * panel writes whole on every update (never a box around another place, whose
+ * emptying would leave the panel nothing to write to).
  */
 export function maskAnswers(roots, keys, state, t) {
   const note = esc(t("exercise.hiddenValue"));
@@ -175,5 +222,12 @@ export function maskAnswers(roots, keys, state, t) {
       if (terms) hide(terms);
     }
     for (const b of root.querySelectorAll('[data-action="ik-solve"]')) b.disabled = keys.has("ik");
+    // The IK panel's target starts at the tool's pose: a chain's position and orientation.
+    if (keys.has("fk")) {
+      for (const input of root.querySelectorAll("input[data-ik]")) {
+        input.value = "";
+        input.placeholder = t("exercise.hiddenValue");
+      }
+    }
   }
 }

@@ -112,6 +112,12 @@ function checkItem(ctx, ex, robot, li, k) {
 /** The items still open (neither checked right nor revealed). */
 const openItems = (local) => local.items.map((i) => i.status === "open");
 
+/** "2 of 5 right, 1 revealed". */
+function progressText(local, t) {
+  const count = (status) => local.items.filter((i) => i.status === status).length;
+  return t("exercise.progress", { right: count("right"), n: local.items.length, revealed: count("revealed") });
+}
+
 export default {
   name: "exercise",
 
@@ -158,7 +164,7 @@ export default {
     if (!ctx.state.exercise) return;
     const local = progress(ctx);
     if (!local.desc) return;
-    const { keys } = hiddenOf(local.desc, openItems(local), ctx.results.rne().steps, ctx.model.joints.length);
+    const { keys } = hiddenOf(local.desc, openItems(local), ctx.results.rne().steps, ctx.model.joints);
     maskAnswers(roots, keys, ctx.state, ctx.t);
   },
 
@@ -167,9 +173,8 @@ export default {
     if (!ctx.state.exercise) return "";
     const local = progress(ctx);
     if (!local.desc) return esc(local.problem);
-    const right = local.items.filter((i) => i.status === "right").length;
     return `${esc(local.desc.title || ctx.t("exercise.untitled"))} · <span data-part="exercise-progress">` +
-      `${esc(ctx.t("exercise.progress", { right, n: local.items.length }))}</span>`;
+      `${esc(progressText(local, ctx.t))}</span>`;
   },
 };
 
@@ -198,6 +203,7 @@ function buildStudent(root, ctx) {
     </li>`).join("");
   root.innerHTML = `${heading(options.level || 0, esc(local.desc.title || t("exercise.untitled")), { html: true, cls: "exercise-title" })}
     <p class="hint">${esc(t("exercise.studentIntro", { n: local.desc.items.length }))}</p>
+    ${local.desc.state ? `<p class="readout" data-part="exercise-state">${esc(t("exercise.state", { state: stateText(ctx, local.desc.state) }))}</p>` : ""}
     <ol class="exercise-items">${items}</ol>
     <div class="exercise-summary">
       <div class="row"><label><span>${esc(t("exercise.name"))}</span> <input type="text" data-part="student" size="20" autocomplete="name"></label>
@@ -264,7 +270,7 @@ function updateStudent(root, ctx) {
     li.querySelector('[data-part="item-status"]').textContent = t(`exercise.status.${item.status}`);
   });
   // The 3D view leaves the open items' vectors out.
-  const { vectors } = hiddenOf(local.desc, openItems(local), ctx.results.rne().steps, ctx.model.joints.length);
+  const { vectors } = hiddenOf(local.desc, openItems(local), ctx.results.rne().steps, ctx.model.joints);
   const same = JSON.stringify(vectors) === JSON.stringify(ctx.state.hidden ?? []);
   if (!same) queueMicrotask(() => ctx.set({ hidden: vectors }, "exercise"));
 }
@@ -277,10 +283,24 @@ async function updateSummary(root, ctx) {
   local.student = root.querySelector('[data-part="student"]')?.value ?? "";
   try {
     const { ex } = await exerciseOf(ctx.state.exercise);
-    field.value = ex.summary(local.items.map((i) => i.status === "right"), local.student);
+    field.value = ex.summary(local.items.map((i) => i.status), local.student);
   } catch (e) {
     field.value = e?.message || String(e);
   }
+}
+
+/** The exercise's state in the page's units: "q = (10°, 20°, …), q̇ = (…) °/s, q̈ = (…) °/s²". */
+function stateText(ctx, s) {
+  const { u, model } = ctx;
+  const list = (v, rate) => `(${v.map((x, i) => {
+    const j = jointUnit(u, model.joints[i].type);
+    const unit = rate ? ` ${j.rate}${rate === 2 ? "²" : ""}` : j.unit === "°" ? "°" : ` ${j.unit}`;
+    return `${fmt(j.show(x), u.si ? 4 : 1)}${unit}`;
+  }).join(", ")})`;
+  const zero = (v) => !v || v.every((x) => x === 0);
+  const parts = [`q = ${list(s.q)}`];
+  parts.push(`q̇ = ${zero(s.qd) ? "0" : list(s.qd, 1)}`, `q̈ = ${zero(s.qdd) ? "0" : list(s.qdd, 2)}`);
+  return parts.join(", ");
 }
 
 /** The kit's value of item k, at the exercise's state (or the page's, for a symbolic item): after Reveal. */
@@ -320,7 +340,9 @@ async function act(root, ctx, b) {
     try {
       const { ex, robot } = await exerciseOf(ctx.state.exercise);
       if (action === "check") {
-        if (checkItem(ctx, ex, robot, li, k)) item.status = "right";
+        // A revealed item stays revealed: its value was shown.
+        if (checkItem(ctx, ex, robot, li, k) && item.status === "open") item.status = "right";
+        if (item.status === "revealed") out.insertAdjacentHTML("afterbegin", `<p class="hint" data-part="revealed-note">${esc(ctx.t("exercise.revealedNoCount"))}</p>`);
       } else {
         if (item.status === "open") item.status = "revealed";
         li.querySelector('[data-part="revealed"]').innerHTML = revealedHtml(ctx, local.desc.items[k], robot);
@@ -528,14 +550,17 @@ async function verify(root, ctx) {
   try {
     const { Exercise } = await loadExtra();
     const ex = Exercise.fromLink(value("verify-link"));
-    const right = ex.verify(value("verify-code"), value("verify-name"));
-    if (right === null) {
+    const outcome = ex.verify(value("verify-code"), value("verify-name"));
+    if (outcome === null) {
       status.className = "status bad";
       status.textContent = t("exercise.notACode");
     } else {
-      const which = right.map((r, k) => (r ? k + 1 : null)).filter((k) => k !== null);
+      const items = (o) => outcome.map((x, k) => (x === o ? k + 1 : null)).filter((k) => k !== null);
+      const [which, shown] = [items("right"), items("revealed")];
       status.className = "status good";
-      status.textContent = t("exercise.verified", { right: which.length, n: right.length, which: which.join(", ") });
+      status.textContent = t("exercise.verified", {
+        right: which.length, n: outcome.length, which: which.join(", "), revealed: shown.length, shown: shown.join(", "),
+      });
     }
     ex.free();
   } catch (e) {

@@ -39,7 +39,7 @@ export default lazyPanel({
     } catch {
       return;
     }
-    const { keys } = items.hiddenOf(desc, desc.items.map(() => true), ctx.results.rne().steps, ctx.model.joints.length);
+    const { keys } = items.hiddenOf(desc, desc.items.map(() => true), ctx.results.rne().steps, ctx.model.joints);
     items.maskAnswers(roots, keys, ctx.state, ctx.t);
   },
 });

@@ -69,8 +69,8 @@ export default registerPanel({
     const fk = ctx.results.fk();
     const tool = fk.tool;
     return `${esc(t("fk.toolPoint"))}${t("colon")}<strong data-part="tool-point" data-si="${esc(JSON.stringify([tool[3], tool[7], tool[11]]))}">` +
-      `${esc(pointText(tool, u))}</strong> · ${esc(t("fk.approach"))} (${[tool[2], tool[6], tool[10]].map((x) => fmt(x, 3)).join(", ")})` +
-      ` · ${esc(t("fk.rpy"))} (${fk.toolRpy.map((r) => u.angText(r)).join(", ")})`;
+      `${esc(pointText(tool, u))}</strong> · ${esc(t("fk.approach"))} <span data-part="tool-approach">(${[tool[2], tool[6], tool[10]].map((x) => fmt(x, 3)).join(", ")})</span>` +
+      ` · ${esc(t("fk.rpy"))} <span data-part="tool-rpy">(${fk.toolRpy.map((r) => u.angText(r)).join(", ")})</span>`;
   },
 });
 

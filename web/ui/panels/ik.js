@@ -123,7 +123,7 @@ export default registerPanel({
     const p = local.six || (ctx.state.target ? sixOf(ctx.state.target) : []);
     const len = (m) => fmt(u.len(m), u.si ? 4 : 1);
     return `${esc(t("ik.targetLabel"))}${t("colon")}(${p.slice(0, 3).map(len).join(", ")}) ${esc(u.length)} · ` +
-      `${esc(t("fk.toolPoint"))}${t("colon")}(${[tool[3], tool[7], tool[11]].map(len).join(", ")}) ${esc(u.length)}` +
+      `${esc(t("fk.toolPoint"))}${t("colon")}<span data-part="tool-point">(${[tool[3], tool[7], tool[11]].map(len).join(", ")}) ${esc(u.length)}</span>` +
       (local.result || local.error ? ` · <span data-part="ik-summary">${esc(statusOf(local, ctx).text)}</span>` : "");
   },
 });

@@ -45,18 +45,21 @@ const en = {
   // ---- exercises (panels/exercise.js, exercise-items.js)
   "exercise.untitled": "Exercise",
   "exercise.studentIntro": ({ n }) => `Your instructor asks for ${n === 1 ? "one item" : `${n} items`}. The kit's own values of each are ` +
-    "hidden in the panels and the 3D view until you check it right or reveal it.",
+    "hidden in the panels and the 3D view until you check it right or reveal it. A check says right or wrong, never the kit's value; " +
+    "a revealed item counts as revealed, not right, even if you check it afterwards.",
   "exercise.yourAnswer": "Your answer",
   "exercise.reveal": "Reveal the answer",
   "exercise.status.open": "not yet right",
   "exercise.status.right": "right ✓",
-  "exercise.status.revealed": "revealed",
+  "exercise.status.revealed": "revealed (does not count)",
+  "exercise.revealedNoCount": "You revealed this item: checking it shows whether your answer is right, but it counts as revealed.",
+  "exercise.state": ({ state }) => `The exercise's state: ${state}.`,
   "exercise.name": "Your name",
   "exercise.copySummary": "Copy my summary",
   "exercise.summaryLabel": "Your summary, with its verification code",
   "exercise.copied": "Summary copied.",
   "exercise.revealedAt": ({ q, units }) => `The kit's value at q = (${q}), lengths in ${units}:`,
-  "exercise.progress": ({ right, n }) => `${right} of ${n} right`,
+  "exercise.progress": ({ right, n, revealed = 0 }) => `${right} of ${n} right${revealed ? `, ${revealed} revealed` : ""}`,
   "exercise.symbolic": ({ what }) => `${what}, symbolically`,
   "exercise.atState": ({ what }) => `${what}, at the exercise's state`,
   "exercise.part.full": "whole",
@@ -105,7 +108,8 @@ const en = {
   "exercise.code": "Code",
   "exercise.verify": "Verify",
   "exercise.notACode": "Not a code of this exercise and name.",
-  "exercise.verified": ({ right, n, which }) => `The code stands for ${right} of ${n} items right${which ? ` (items ${which})` : ""}.`,
+  "exercise.verified": ({ right, n, which, revealed, shown }) => `The code stands for ${right} of ${n} items right${which ? ` (item${right > 1 ? "s" : ""} ${which})` : ""}` +
+    `${revealed ? `; ${revealed} revealed, not counted (item${revealed > 1 ? "s" : ""} ${shown})` : ""}.`,
 };
 
 export default en;

@@ -45,18 +45,21 @@ const zh = {
   // ---- 练习（panels/exercise.js、exercise-items.js）
   "exercise.untitled": "练习",
   "exercise.studentIntro": ({ n }) => `老师要求你给出 ${n} 项。在你检查正确或选择显示答案之前，` +
-    "套件在各面板和三维视图中隐藏这些项的数值。",
+    "套件在各面板和三维视图中隐藏这些项的数值。检查只说对或错，不给出套件的数值；" +
+    "显示过答案的项记为“已显示”，之后再检查正确也不算正确。",
   "exercise.yourAnswer": "你的答案",
   "exercise.reveal": "显示答案",
   "exercise.status.open": "尚未正确",
   "exercise.status.right": "正确 ✓",
-  "exercise.status.revealed": "已显示",
+  "exercise.status.revealed": "已显示（不计分）",
+  "exercise.revealedNoCount": "你已显示这一项的答案：检查仍会告诉你答案是否正确，但这一项记为“已显示”。",
+  "exercise.state": ({ state }) => `练习的状态：${state}。`,
   "exercise.name": "你的姓名",
   "exercise.copySummary": "复制我的小结",
   "exercise.summaryLabel": "你的小结，附验证码",
   "exercise.copied": "小结已复制。",
   "exercise.revealedAt": ({ q, units }) => `套件在 q = (${q}) 处的值，长度单位 ${units}：`,
-  "exercise.progress": ({ right, n }) => `${n} 项中 ${right} 项正确`,
+  "exercise.progress": ({ right, n, revealed = 0 }) => `${n} 项中 ${right} 项正确${revealed ? `，${revealed} 项已显示` : ""}`,
   "exercise.symbolic": ({ what }) => `${what}（符号形式）`,
   "exercise.atState": ({ what }) => `${what}（在练习给定的状态下）`,
   "exercise.part.full": "整体",
@@ -105,7 +108,8 @@ const zh = {
   "exercise.code": "验证码",
   "exercise.verify": "核对",
   "exercise.notACode": "这不是该练习与该姓名的验证码。",
-  "exercise.verified": ({ right, n, which }) => `该验证码表示 ${n} 项中 ${right} 项正确${which ? `（第 ${which} 项）` : ""}。`,
+  "exercise.verified": ({ right, n, which, revealed, shown }) => `该验证码表示 ${n} 项中 ${right} 项正确${which ? `（第 ${which} 项）` : ""}` +
+    `${revealed ? `；${revealed} 项已显示，不计分（第 ${shown} 项）` : ""}。`,
 };
 
 export default zh;
