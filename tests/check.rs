@@ -995,6 +995,25 @@ fn a_revealed_item_is_in_the_code_and_never_counts_as_right() {
         .starts_with("outcome: 1 entries but the exercise has 4 items"));
 }
 
+/// A code the kit made before outcomes were recorded (main at b719d48, the
+/// first form: right or not, 8 characters) still verifies.
+#[test]
+fn a_code_of_the_first_form_still_verifies() {
+    let ex = Exercise::read(&exercise_json()).unwrap();
+    assert_eq!(
+        ex.verify("Q2A0-Q6GR", "Ana Li"),
+        Some(vec![Open, Right, Right, Open])
+    );
+    assert_eq!(ex.verify("Q2A0-Q6GR", "Bo"), None);
+    // A tail that is no outcome (Z is 31; three items' digits reach 26): no code.
+    let code = ex.code(&[Open, Right, Right, Open], "Ana Li").unwrap();
+    let forged = format!("{}Z", &code[..code.len() - 1]);
+    assert_eq!(ex.verify(&forged, "Ana Li"), None, "{forged}");
+    // One character too many or too few: no code.
+    assert_eq!(ex.verify(&format!("{code}0"), "Ana Li"), None);
+    assert_eq!(ex.verify(&code[..code.len() - 1], "Ana Li"), None);
+}
+
 #[test]
 fn an_exercise_check_never_gives_the_kits_value() {
     let ex = Exercise::read(&exercise_json()).unwrap();
