@@ -8,6 +8,7 @@ mod common;
 use littlera::check::exercise::{
     Exercise, Outcome, Outcome::Open, Outcome::Revealed, Outcome::Right,
 };
+use littlera::check::hand_in::{csv, gradebook_csv, read_roster, Answered, HandIn, Mark};
 use littlera::check::quantity::{Frame, Part, RneItem};
 use littlera::check::report::short as check_short;
 use littlera::check::{
@@ -1111,5 +1112,294 @@ fn an_exercise_check_never_gives_the_kits_value() {
             .any(|e| e.message.starts_with("not the kit's value: 0 typed")),
         "{:?}",
         r.entries
+    );
+}
+
+// ---- Per-student variants, hand-ins and re-grading. ----
+
+/// The exercise of [`exercise_json`] with each student's q₁, q₂, q₃ and q̇₁ drawn.
+fn varied_exercise() -> Exercise {
+    let mut v = exercise_json();
+    v["variants"] = json!({
+        "q": [[-0.8, 0.8], [0.2, 1.2], [-1.4, -0.3], null, null],
+        "qd": [[-1.0, 1.0], null, null, null, null]
+    });
+    Exercise::read(&v).unwrap()
+}
+
+#[test]
+fn each_student_has_their_own_variant_and_it_reproduces_from_the_id() {
+    let ex = varied_exercise();
+    let arm = ex.model().unwrap();
+    let base = ex.state.clone().unwrap();
+    let ana = ex.state_for(&arm, "s1001").unwrap();
+    // The same ID (case and spaces aside) draws the same state, on any machine.
+    assert_eq!(ex.state_for(&arm, "  S1001 ").unwrap(), ana);
+    assert_eq!(
+        Exercise::from_link(&ex.link())
+            .unwrap()
+            .state_for(&arm, "s1001")
+            .unwrap(),
+        ana
+    );
+    // Ranged values are whole degrees inside their ranges; the rest are the exercise's.
+    let ranges = [(-0.8, 0.8), (0.2, 1.2), (-1.4, -0.3)];
+    for (i, (lo, hi)) in ranges.iter().enumerate() {
+        let deg = ana.q[i].to_degrees();
+        assert!((deg - deg.round()).abs() < 1e-9, "q{} = {deg}°", i + 1);
+        assert!(
+            ana.q[i] >= *lo && ana.q[i] <= *hi,
+            "q{} = {}",
+            i + 1,
+            ana.q[i]
+        );
+    }
+    assert_eq!(&ana.q[3..], &base.q[3..]);
+    assert_eq!(&ana.qd[1..], &base.qd[1..]);
+    assert_eq!(ana.qdd, base.qdd);
+    // Sixty IDs: sixty states, none the exercise's own, and no two alike.
+    let states: Vec<_> = (0..60)
+        .map(|k| ex.state_for(&arm, &format!("s{}", 1000 + k)).unwrap())
+        .collect();
+    for (a, s) in states.iter().enumerate() {
+        assert_ne!(s.q[..3], base.q[..3]);
+        for t in &states[a + 1..] {
+            assert_ne!((&s.q, &s.qd), (&t.q, &t.qd));
+        }
+    }
+    // No ID, or an exercise without variants: the exercise's state.
+    assert_eq!(ex.state_for(&arm, "").unwrap(), base);
+    let plain = Exercise::read(&exercise_json()).unwrap();
+    assert_eq!(plain.state_for(&arm, "s1001").unwrap(), base);
+    // tau at Ana's variant checks right for Ana only.
+    let mut data = Data::new(&arm);
+    let tau = dynamics::rnea(&arm, &mut data, &ana.q, &ana.qd, &ana.qdd).to_vec();
+    let typed = Answer::Text(
+        tau.iter()
+            .map(|x| format!("{:.6e}", x * 1e6))
+            .collect::<Vec<_>>()
+            .join(", "),
+    );
+    assert!(
+        ex.check_for(&arm, &mut data, 2, &typed, None, "s1001")
+            .unwrap()
+            .all_right
+    );
+    assert!(
+        !ex.check_for(&arm, &mut data, 2, &typed, None, "s1002")
+            .unwrap()
+            .all_right
+    );
+    assert!(
+        !ex.check(&arm, &mut data, 2, &typed, None)
+            .unwrap()
+            .all_right
+    );
+    // Bad ranges name their place.
+    let mut bad = exercise_json();
+    bad["variants"] = json!({ "q": [[0.5, 0.1], null, null, null, null] });
+    let e = Exercise::read(&bad).unwrap_err();
+    assert!(
+        e.starts_with("exercise.variants.q[0]: the low end 0.5 is above the high end 0.1"),
+        "{e}"
+    );
+    bad["variants"] = json!({ "q": [[0.1, 0.5]] });
+    let e = Exercise::read(&bad).unwrap_err();
+    assert!(
+        e.starts_with("exercise.variants.q: 1 entries but littlera has 5 joints"),
+        "{e}"
+    );
+    bad["variants"] = json!({ "q": [[0.1, 0.5], null, null, null, null] });
+    bad.as_object_mut().unwrap().remove("state");
+    let e = Exercise::read(&bad).unwrap_err();
+    assert!(e.contains("the exercise has none"), "{e}");
+}
+
+/// A hand-in for student `k` of `ex`: item 0 (³₄T) right or the document's,
+/// item 2 (τ at their variant) right, zeros, blank or revealed, as `kind` says.
+fn hand_in_of(ex: &Exercise, arm: &Model, k: usize, kind: &str) -> HandIn {
+    let id = format!("s{}", 1000 + k);
+    let s = ex.state_for(arm, &id).unwrap();
+    let mut data = Data::new(arm);
+    let tau = dynamics::rnea(arm, &mut data, &s.q, &s.qd, &s.qdd).to_vec();
+    let tau_text = tau
+        .iter()
+        .map(|x| format!("{:.8e}", x * 1e6))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let right_t34 = document_line("{}^3_4T").replace("0 & 0 & 1 & 0", "0 & 0 & -1 & 0");
+    let item = |answer: &str, outcome: Outcome| Answered {
+        answer: answer.to_string(),
+        options: json!({}),
+        outcome,
+    };
+    let items = match kind {
+        "right" => vec![
+            item(&right_t34, Right),
+            item("", Open),
+            item(&tau_text, Right),
+            item("", Open),
+        ],
+        "wrong" => vec![
+            item(document_line("{}^3_4T"), Open),
+            item("", Open),
+            item("0, 0, 0, 0, 0", Open),
+            item("", Open),
+        ],
+        "revealed" => vec![
+            item(&right_t34, Right),
+            item("", Open),
+            item(&tau_text, Revealed),
+            item("", Open),
+        ],
+        _ => vec![
+            item("", Open),
+            item("", Open),
+            item("", Open),
+            item("", Open),
+        ],
+    };
+    ex.hand_in(&format!("Student {k}"), &id, "2026-12-25T10:00:00Z", items)
+        .unwrap()
+}
+
+#[test]
+fn sixty_hand_ins_are_regraded_into_a_gradebook_with_the_copies_flagged() {
+    let ex = varied_exercise();
+    let arm = ex.model().unwrap();
+    let kinds = ["right", "wrong", "blank", "revealed"];
+    let mut hand_ins: Vec<HandIn> = (0..60)
+        .map(|k| hand_in_of(&ex, &arm, k, kinds[k % 4]))
+        .collect();
+    // A hand-in's JSON reads back as it was.
+    let back = HandIn::read(&hand_ins[0].to_json(), "handIn").unwrap();
+    assert_eq!(back, hand_ins[0]);
+    // Student 56 copied student 0's τ (their numbers, at student 0's variant).
+    hand_ins[56].items[2] = hand_ins[0].items[2].clone();
+    hand_ins[56].items[2].outcome = Open;
+    // Student 57 edited the hand-in by hand: τ (zeros) claimed right.
+    hand_ins[57].items[2].outcome = Right;
+    let mut data = Data::new(&arm);
+    let graded = ex.grade(&arm, &mut data, &hand_ins).unwrap();
+    assert_eq!(graded.len(), 60);
+    use Mark::{Blank, Revealed as Shown, Right as Ok, Wrong};
+    for (k, g) in graded.iter().enumerate().take(56) {
+        let want = match kinds[k % 4] {
+            "right" => vec![Ok, Blank, Ok, Blank],
+            "wrong" => vec![Wrong, Blank, Wrong, Blank],
+            "revealed" => vec![Ok, Blank, Shown, Blank],
+            _ => vec![Blank, Blank, Blank, Blank],
+        };
+        assert_eq!(g.marks, want, "student {k}");
+        assert_eq!(g.score, want.iter().filter(|m| **m == Ok).count());
+    }
+    assert_eq!(
+        graded[56].marks[2], Wrong,
+        "right numbers, but another student's"
+    );
+    assert!(
+        graded[56]
+            .flags
+            .iter()
+            .any(|f| f == "item 3: right for Student 0 (s1000)'s variant, not their own"),
+        "{:?}",
+        graded[56].flags
+    );
+    assert_eq!(graded[57].marks[2], Wrong);
+    assert!(
+        graded[57]
+            .flags
+            .iter()
+            .any(|f| f.starts_with("the code does not stand for these outcomes")),
+        "{:?}",
+        graded[57].flags
+    );
+    assert!(
+        graded[57]
+            .flags
+            .iter()
+            .any(|f| f == "item 3: right on the student's page, wrong on re-grading"),
+        "{:?}",
+        graded[57].flags
+    );
+    // The wrong ones share the document's ³₄T and τ = 0: each flagged with the others.
+    assert!(
+        graded[1].flags.iter().any(|f| f
+            == "item 1: the same wrong answer as Student 5 (s1005), Student 9 (s1009), Student 13 (s1013) and 11 more"),
+        "{:?}",
+        graded[1].flags
+    );
+    let same = graded[1]
+        .flags
+        .iter()
+        .filter(|f| f.starts_with("item 1: the same"));
+    assert_eq!(same.count(), 1, "one flag an item, naming them all");
+    assert!(
+        graded[1].marks[0] == Wrong && graded[1].notes[0].starts_with("(3, 3): "),
+        "{:?}",
+        graded[1].notes
+    );
+    assert!(graded[0].flags.is_empty(), "{:?}", graded[0].flags);
+    // The gradebook.
+    let csv = gradebook_csv(&ex, &arm, &graded);
+    let lines: Vec<&str> = csv.split("\r\n").collect();
+    assert_eq!(
+        lines.len(),
+        62,
+        "a heading, 60 rows, and the last line's end"
+    );
+    assert_eq!(lines[0], "Student,ID,Score,Out of,1. Derive ³₄T,\"2. ⁴₅T, symbolically\",\"3. τ, at the exercise's state\",\"4. step 7: ¹F₁, at the exercise's state\",Handed in,Flags");
+    assert_eq!(
+        lines[1],
+        "Student 0,s1000,2,4,right,blank,right,blank,2026-12-25T10:00:00Z,"
+    );
+    assert_eq!(
+        lines[4],
+        "Student 3,s1003,1,4,right,blank,revealed,blank,2026-12-25T10:00:00Z,"
+    );
+    // Another exercise's hand-in is refused, naming it.
+    let other = Exercise::read(&exercise_json()).unwrap();
+    let stray = hand_in_of(&other, &arm, 0, "right");
+    let e = ex
+        .grade(&arm, &mut data, &[hand_ins[0].clone(), stray])
+        .unwrap_err();
+    assert!(
+        e.starts_with("handIns[1] (Student 0): a hand-in of another exercise"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_roster_is_read_from_csv() {
+    let rows = read_roster(
+        "name,id\r\nAna Li,s1001\n\"Li, Bo\",s1002\n\n\"Chen \"\"CJ\"\" Jie\", s1003\n",
+    )
+    .unwrap();
+    assert_eq!(
+        rows,
+        [
+            ("Ana Li".to_string(), "s1001".to_string()),
+            ("Li, Bo".to_string(), "s1002".to_string()),
+            ("Chen \"CJ\" Jie".to_string(), "s1003".to_string()),
+        ]
+    );
+    assert_eq!(
+        read_roster("Ana Li\n").unwrap_err(),
+        "roster line 1: 1 fields; a roster line is name,id"
+    );
+    assert_eq!(
+        read_roster("Ana,\n").unwrap_err(),
+        "roster line 1: \"Ana\" has no ID"
+    );
+    assert_eq!(
+        read_roster("\"Ana,s1\n").unwrap_err(),
+        "roster line 1: a quote is not closed"
+    );
+    // The CSV writer quotes what needs it, and the reader reads it back.
+    let text = csv(&[vec!["Li, Bo".into(), "s\"2".into()]]);
+    assert_eq!(text, "\"Li, Bo\",\"s\"\"2\"\r\n");
+    assert_eq!(
+        read_roster(&text).unwrap(),
+        [("Li, Bo".to_string(), "s\"2".to_string())]
     );
 }

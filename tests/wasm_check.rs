@@ -433,6 +433,7 @@ fn an_exercise_round_trips_and_its_code_verifies() {
             JsValue::from_f64(1.0),
             JsValue::from_str(document_line("{}^4_5T")),
             None,
+            None,
         )
         .unwrap();
     assert_eq!(flagged(&r), [(1, 4), (2, 4), (3, 4)]);
@@ -447,6 +448,7 @@ fn an_exercise_round_trips_and_its_code_verifies() {
             JsValue::from_f64(2.0),
             JsValue::from_str(&g.join(", ")),
             None,
+            None,
         )
         .unwrap();
     assert!(all_right(&r), "{:?}", JSON::stringify(&r));
@@ -456,6 +458,7 @@ fn an_exercise_round_trips_and_its_code_verifies() {
             &arm,
             JsValue::from_f64(2.0),
             JsValue::from_str("0, 0, 0, 0, 0"),
+            None,
             None,
         )
         .unwrap();
@@ -467,7 +470,13 @@ fn an_exercise_round_trips_and_its_code_verifies() {
     let other = Robot::preset(JsValue::from_str("puma560")).unwrap();
     let message = text(
         &back
-            .check(&other, JsValue::from_f64(0.0), JsValue::from_str("1"), None)
+            .check(
+                &other,
+                JsValue::from_f64(0.0),
+                JsValue::from_str("1"),
+                None,
+                None,
+            )
             .unwrap_err()
             .message()
             .into(),
@@ -524,4 +533,121 @@ fn an_exercise_round_trips_and_its_code_verifies() {
     assert!(e.starts_with("exercise link: damaged"), "{e}");
     let e = text(&Exercise::from_json(js(r#"{ "arm": "littlera", "items": [{ "quantity": { "kind": "link-transform", "joint": 9 } }] }"#)).err().unwrap().message().into());
     assert!(e.starts_with("exercise.items[0].quantity.joint:"), "{e}");
+}
+
+#[wasm_bindgen_test]
+fn a_class_variants_hand_ins_and_the_gradebook() {
+    let ex = Exercise::from_json(js(r#"{
+        "title": "Gravity", "arm": "littlera", "options": { "units": "m" },
+        "state": { "q": [0.1, 0.6, -0.9, 0.3, 0.2] },
+        "variants": { "q": [[-0.5, 0.5], [0.3, 1.0], null, null, null] },
+        "items": [ { "quantity": { "kind": "gravity" }, "symbolic": false } ] }"#))
+    .unwrap();
+    assert!(ex.has_variants());
+    let arm = ex.robot();
+    let state = ex.variant("s1001").unwrap();
+    let again = ex.variant(" S1001").unwrap();
+    assert_eq!(
+        JSON::stringify(&state).unwrap(),
+        JSON::stringify(&again).unwrap()
+    );
+    let q = get(&state, "q");
+    assert_ne!(
+        JSON::stringify(&q).unwrap(),
+        JSON::stringify(&get(&ex.variant("s1002").unwrap(), "q")).unwrap()
+    );
+    // g(q) at s1001's variant: right for s1001, wrong for the exercise's own state.
+    let g: Vec<String> = items(&arm.gravity(q).unwrap())
+        .iter()
+        .map(|x| format!("{:.9e}", x.as_f64().unwrap()))
+        .collect();
+    let answer = JsValue::from_str(&g.join(", "));
+    let zero = JsValue::from_f64(0.0);
+    assert!(all_right(
+        &ex.check(
+            &arm,
+            zero.clone(),
+            answer.clone(),
+            None,
+            Some("s1001".into())
+        )
+        .unwrap()
+    ));
+    assert!(!all_right(
+        &ex.check(&arm, zero.clone(), answer, None, None).unwrap()
+    ));
+    // The hand-in, and the instructor's re-grading of it and of a blank one.
+    let item = |answer: &str, outcome: &str| {
+        format!(r#"[{{ "answer": {answer:?}, "outcome": "{outcome}" }}]"#)
+    };
+    let right = ex
+        .hand_in(
+            "Ana Li",
+            "s1001",
+            "2026-12-25T10:00:00Z",
+            js(&item(&g.join(", "), "right")),
+        )
+        .unwrap();
+    assert!(
+        text(&get(&right, "code")).len() == 11,
+        "{}",
+        text(&get(&right, "code"))
+    );
+    let blank = ex
+        .hand_in("Bo", "s1002", "2026-12-25T10:01:00Z", js(&item("", "open")))
+        .unwrap();
+    let list = js_sys::Array::of2(
+        &right,
+        &JsValue::from_str(&JSON::stringify(&blank).unwrap().as_string().unwrap()),
+    );
+    let graded = ex.grade(&arm, list.into()).unwrap();
+    let rows = js_sys::Array::from(&get(&graded, "rows"));
+    assert_eq!(
+        JSON::stringify(&get(&rows.get(0), "marks")).unwrap(),
+        r#"["right"]"#
+    );
+    assert_eq!(
+        JSON::stringify(&get(&rows.get(1), "marks")).unwrap(),
+        r#"["blank"]"#
+    );
+    let csv = text(&get(&graded, "csv"));
+    assert!(csv.starts_with("Student,ID,Score,Out of,\"1. g(q), at the exercise's state\",Handed in,Flags\r\nAna Li,s1001,1,1,right,"), "{csv}");
+    // Bad input names its place.
+    let e = text(
+        &ex.grade(&arm, js(r#"["not json"]"#))
+            .unwrap_err()
+            .message()
+            .into(),
+    );
+    assert!(e.starts_with("handIns[0]: not JSON"), "{e}");
+    let e = text(
+        &ex.grade(&arm, js(r#"[{ "exercise": "v1.x", "items": [] }]"#))
+            .unwrap_err()
+            .message()
+            .into(),
+    );
+    assert!(e.starts_with("handIns[0].handIn: missing"), "{e}");
+    let e = text(
+        &ex.hand_in("Ana", "s1", "", js("[]"))
+            .unwrap_err()
+            .message()
+            .into(),
+    );
+    assert!(
+        e.starts_with("items: 0 entries but the exercise has 1 items"),
+        "{e}"
+    );
+    // The roster, and CSV out.
+    let roster = js_sys::Array::from(&ex.roster("name,id\nAna Li,s1001\nBo,s1002\n").unwrap());
+    assert_eq!(roster.length(), 2);
+    assert_eq!(
+        JSON::stringify(&get(&get(&roster.get(0), "state"), "q")).unwrap(),
+        JSON::stringify(&get(&state, "q")).unwrap()
+    );
+    let e = text(&ex.roster("Ana Li\n").unwrap_err().message().into());
+    assert!(e.starts_with("roster line 1: 1 fields"), "{e}");
+    assert_eq!(
+        Exercise::to_csv(js(r#"[["Li, Bo", "s2"]]"#)).unwrap(),
+        "\"Li, Bo\",s2\r\n"
+    );
 }

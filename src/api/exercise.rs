@@ -11,6 +11,14 @@
 //! const code = same.code(["right"], "Ana Li");  // "K7Q2-9XMD-1"
 //! same.verify(code, "Ana Li");   // ["right"]; null for a code of another exercise or name
 //! // Each item "right", "open" or "revealed": a revealed item never counts as right.
+//!
+//! // A class: each student's variant, their hand-in, the instructor's re-grading.
+//! same.variant("s1001");                     // { q, qd, qdd }: s1001's own state
+//! same.check(arm, 2, studentAnswer, {}, "s1001");   // at s1001's state
+//! const handIn = same.handIn("Ana Li", "s1001", new Date().toISOString(),
+//!   [{ answer: "...", units: "mm", outcome: "right" }, ...]);   // JSON for the instructor
+//! const { rows, csv } = same.grade(arm, [handIn, ...]);         // re-checked; a gradebook CSV
+//! same.roster("name,id\nAna Li,s1001\n");    // [{ name, id, state }]
 //! ```
 
 use js_sys::Error;
@@ -23,6 +31,7 @@ use super::Robot;
 /// The core's exercise: the description an `Exercise` wraps.
 use crate::check::exercise::Exercise as Description;
 use crate::check::exercise::Outcome;
+use crate::check::hand_in::{self, HandIn};
 
 /// An exercise: the arm, the state and the items asked.
 #[wasm_bindgen]
@@ -148,6 +157,10 @@ impl Exercise {
         answer: JsValue,
         #[wasm_bindgen(param_description = "CheckOptions: { units?, theta?, symbols? }")]
         options: Option<JsValue>,
+        #[wasm_bindgen(
+            param_description = "the student's ID: an item at the state is checked at their variant"
+        )]
+        student_id: Option<String>,
     ) -> Result<JsValue, Error> {
         if robot.model != self.model {
             return Err(fail(
@@ -170,12 +183,13 @@ impl Exercise {
         };
         let report = self
             .exercise
-            .check(
+            .check_for(
                 &self.model,
                 &mut robot.scratch().data,
                 k,
                 &answer,
                 options.as_ref(),
+                student_id.as_deref().unwrap_or(""),
             )
             .map_err(fail)?;
         to_js_with_nulls(&report)
@@ -218,5 +232,125 @@ impl Exercise {
         self.exercise
             .summary(&self.model, &outcome, student.as_deref().unwrap_or(""))
             .map_err(fail)
+    }
+
+    /// Whether each student has their own state (the exercise has `variants`).
+    #[wasm_bindgen(getter, js_name = hasVariants)]
+    pub fn has_variants(&self) -> bool {
+        self.exercise.variants.is_some()
+    }
+
+    /// Student `id`'s state `{ q, qd, qdd }` (SI): their variant, or the
+    /// exercise's own state for an exercise without variants; `null` if the
+    /// exercise has no state.
+    #[wasm_bindgen(unchecked_return_type = "{ q: number[]; qd: number[]; qdd: number[] } | null")]
+    pub fn variant(&self, id: &str) -> Result<JsValue, Error> {
+        let state = self
+            .exercise
+            .state_for(&self.model, id)
+            .map(|s| crate::check::state_json(&s));
+        to_js_with_nulls(&state)
+    }
+
+    /// A hand-in (an object to save as JSON): the exercise, the student, the
+    /// time, and per item the answer as typed, how it is read and its outcome.
+    #[wasm_bindgen(js_name = handIn, unchecked_return_type = "object")]
+    pub fn hand_in(
+        &self,
+        student: &str,
+        id: &str,
+        time: &str,
+        #[wasm_bindgen(
+            unchecked_param_type = "{ answer: string; units?: string; theta?: string; symbols?: string; outcome: \"right\" | \"open\" | \"revealed\" }[]"
+        )]
+        items: JsValue,
+    ) -> Result<JsValue, Error> {
+        let n = self.exercise.items.len();
+        let list = json_of(
+            &items,
+            "items",
+            "an array of { answer, outcome, ... }, one per item",
+        )?;
+        let items = hand_in::read_items(&list, "items").map_err(fail)?;
+        if items.len() != n {
+            return Err(fail(format!(
+                "items: {} entries but the exercise has {n} items",
+                items.len()
+            )));
+        }
+        let h = self
+            .exercise
+            .hand_in(student, id, time, items)
+            .map_err(fail)?;
+        js_sys::JSON::parse(&h.to_json().to_string())
+            .map_err(|_| fail("internal error: the hand-in's JSON did not parse"))
+    }
+
+    /// Re-grades hand-ins (objects, or their JSON text) of this exercise:
+    /// `{ rows, csv }`, a row per hand-in (`student, id, time, marks, notes,
+    /// score, flags`; each mark "right", "wrong", "blank" or "revealed") and
+    /// the gradebook as CSV. Throws naming the first hand-in that is not one,
+    /// or is of another exercise.
+    #[wasm_bindgen(unchecked_return_type = "{ rows: object[]; csv: string }")]
+    pub fn grade(
+        &self,
+        robot: &Robot,
+        #[wasm_bindgen(unchecked_param_type = "(string | object)[]")] hand_ins: JsValue,
+    ) -> Result<JsValue, Error> {
+        if robot.model != self.model {
+            return Err(fail(
+                "robot: not this exercise's arm (make it with exercise.robot())",
+            ));
+        }
+        let list = json_of(&hand_ins, "handIns", "an array of hand-ins")?;
+        let serde_json::Value::Array(list) = list else {
+            return Err(fail("handIns: expected an array of hand-ins"));
+        };
+        let mut read = Vec::with_capacity(list.len());
+        for (k, v) in list.iter().enumerate() {
+            let place = format!("handIns[{k}]");
+            let v = match v {
+                serde_json::Value::String(text) => serde_json::from_str(text)
+                    .map_err(|e| fail(format!("{place}: not JSON ({e})")))?,
+                other => other.clone(),
+            };
+            read.push(HandIn::read(&v, &place).map_err(fail)?);
+        }
+        let rows = self
+            .exercise
+            .grade(&self.model, &mut robot.scratch().data, &read)
+            .map_err(fail)?;
+        let csv = hand_in::gradebook_csv(&self.exercise, &self.model, &rows);
+        to_js_with_nulls(&serde_json::json!({ "rows": rows, "csv": csv }))
+    }
+
+    /// A roster (CSV text, a line `name,id` per student) with each student's
+    /// variant: `[{ name, id, state: { q, qd, qdd } }]`.
+    #[wasm_bindgen(unchecked_return_type = "{ name: string; id: string; state: object | null }[]")]
+    pub fn roster(&self, csv: &str) -> Result<JsValue, Error> {
+        let rows = hand_in::read_roster(csv).map_err(fail)?;
+        let out: Vec<serde_json::Value> = rows
+            .iter()
+            .map(|(name, id)| {
+                let state = self
+                    .exercise
+                    .state_for(&self.model, id)
+                    .map(|s| crate::check::state_json(&s));
+                serde_json::json!({ "name": name, "id": id, "state": state })
+            })
+            .collect();
+        to_js_with_nulls(&out)
+    }
+
+    /// Rows as CSV text (RFC 4180, quoted where needed): what the page
+    /// downloads (the personal links, the gradebook).
+    #[wasm_bindgen(js_name = toCsv)]
+    pub fn to_csv(
+        #[wasm_bindgen(unchecked_param_type = "string[][]")] rows: JsValue,
+    ) -> Result<String, Error> {
+        let json = json_of(&rows, "rows", "an array of rows, each an array of strings")?;
+        let rows: Vec<Vec<String>> = serde_json::from_value(json)
+            .map_err(|_| fail("rows: expected an array of rows, each an array of strings"))?;
+        Ok(hand_in::csv(&rows))
     }
 }

@@ -6,6 +6,8 @@
 //!   "arm": "littlera",                       // a preset's name, or a model's JSON object
 //!   "state": { "q": [...], "qd": [...], "qdd": [...] },   // optional, SI
 //!   "options": { "units": "mm" },            // how answers are read (as arm.check's)
+//!   "variants": { "q": [[-0.5, 0.5], null, ...] },   // optional: each student's own state
+//!                                            // (super::variant), drawn from their ID
 //!   "items": [
 //!     { "quantity": { "kind": "link-transform", "joint": 4 }, "symbolic": true,
 //!       "prompt": "Derive ³₄T" },
@@ -46,6 +48,7 @@ use serde_json::{json, Value};
 use std::hash::Hasher;
 
 use super::fields::{describe, Object};
+use super::variant::Variants;
 use super::{check, read_state, state_json, Answer, CheckOptions, JointState, Quantity, Report};
 use crate::model::presets::{preset, preset_json};
 use crate::model::Model;
@@ -85,6 +88,9 @@ pub struct Exercise {
     pub state: Option<JointState>,
     /// How answers are read (units, θ, symbols).
     pub options: CheckOptions,
+    /// The ranges each student's own state is drawn from, if the exercise has
+    /// per-student variants.
+    pub variants: Option<Variants>,
     /// What is asked.
     pub items: Vec<Item>,
 }
@@ -149,7 +155,11 @@ impl Exercise {
     /// Reads an exercise's JSON description (see the module docs).
     pub fn read(v: &Value) -> Result<Exercise, String> {
         let place = "exercise";
-        let o = Object::read(v, place, &["title", "arm", "state", "options", "items"])?;
+        let o = Object::read(
+            v,
+            place,
+            &["title", "arm", "state", "options", "variants", "items"],
+        )?;
         let title = o.text("title")?.unwrap_or_default().to_string();
         let arm = match o.require("arm", "a preset's name or a model's JSON")? {
             Value::String(name) => {
@@ -181,6 +191,16 @@ impl Exercise {
         let options = match o.get("options") {
             Some(v) => CheckOptions::read(v, &o.place("options"), &model)?,
             None => CheckOptions::default(),
+        };
+        let variants = match o.get("variants") {
+            Some(_) if state.is_none() => {
+                return Err(format!(
+                    "{}: variants are drawn around the exercise's state, but the exercise has none (add state)",
+                    o.place("variants")
+                ));
+            }
+            Some(v) => Some(Variants::read(v, &o.place("variants"), &model)?),
+            None => None,
         };
         let Some(Value::Array(list)) = o.get("items") else {
             return Err(format!(
@@ -232,6 +252,7 @@ impl Exercise {
             arm,
             state,
             options,
+            variants,
             items,
         })
     }
@@ -259,6 +280,9 @@ impl Exercise {
         let options = self.options.to_json();
         if options.as_object().is_some_and(|o| !o.is_empty()) {
             v["options"] = options;
+        }
+        if let Some(variants) = &self.variants {
+            v["variants"] = variants.to_json();
         }
         v
     }
@@ -334,6 +358,18 @@ impl Exercise {
         CheckOptions::read(&merged, "options", model)
     }
 
+    /// The state student `id` works at: their variant, drawn from the ranges
+    /// (see [`super::variant`]), or the exercise's own state (for an exercise
+    /// without variants, or an empty ID).
+    #[must_use]
+    pub fn state_for(&self, model: &Model, id: &str) -> Option<JointState> {
+        let base = self.state.as_ref()?;
+        match &self.variants {
+            Some(v) if !id.trim().is_empty() => Some(v.draw(model, base, &self.link(), id)),
+            _ => Some(base.clone()),
+        }
+    }
+
     /// Checks the answer to item `k` (0-based) on `model` (the exercise's arm).
     /// `options` are how to read it (the exercise's own if `None`; see
     /// [`Exercise::options_with`]); the state is the exercise's for an item at
@@ -346,6 +382,20 @@ impl Exercise {
         answer: &Answer,
         options: Option<&CheckOptions>,
     ) -> Result<Report, String> {
+        self.check_for(model, data, k, answer, options, "")
+    }
+
+    /// [`Exercise::check`] for student `id`: an item at the state is checked
+    /// at their variant's state ([`Exercise::state_for`]).
+    pub fn check_for(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        k: usize,
+        answer: &Answer,
+        options: Option<&CheckOptions>,
+        id: &str,
+    ) -> Result<Report, String> {
         let item = self.items.get(k).ok_or_else(|| {
             format!(
                 "item: expected a number from 0 to {}, got {k}",
@@ -356,7 +406,7 @@ impl Exercise {
         options.state = if item.symbolic {
             None
         } else {
-            self.state.clone()
+            self.state_for(model, id)
         };
         // The kit's value is the answer: never in an exercise's report.
         options.withhold = true;

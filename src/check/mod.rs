@@ -39,12 +39,14 @@ pub mod eval;
 pub mod exercise;
 pub mod fields;
 pub mod grammar;
+pub mod hand_in;
 pub mod hints;
 pub mod ik_branches;
 pub mod names;
 pub mod quantity;
 pub mod report;
 pub mod states;
+pub mod variant;
 
 use std::collections::BTreeMap;
 

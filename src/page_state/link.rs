@@ -261,6 +261,17 @@ pub const FIELDS: &[Field] = &[
         },
     },
     Field {
+        key: "student",
+        write: |s, _| s.student.clone().filter(|id| !id.is_empty()),
+        read: |t, _, s, _| {
+            if t.is_empty() || t.chars().count() > 64 || t.chars().any(char::is_control) {
+                return Err("a student's ID is 1 to 64 characters".into());
+            }
+            s.student = Some(t.to_string());
+            Ok(())
+        },
+    },
+    Field {
         key: "control",
         write: |s, _| {
             s.control

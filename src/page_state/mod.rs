@@ -165,6 +165,10 @@ pub struct PageState {
     /// [`crate::check::exercise`]), read by the extra package; in the link as
     /// `exercise=`, so a student's reload keeps it.
     pub exercise: Option<String>,
+    /// The student's ID in an exercise with per-student variants (its seed, see
+    /// [`crate::check::variant`]): in the link as `student=`, so an
+    /// instructor's personal link opens each student's own variant.
+    pub student: Option<String>,
     /// The Newton-Euler vectors the 3D view leaves out, as `quantity:link`
     /// (`f:4`, `tau:2`; the breakdown's names): an exercise's answers not yet
     /// checked right or revealed. Set by the page, never in a link. (Strings,
@@ -215,6 +219,7 @@ impl Default for PageState {
             target: None,
             motion: None,
             exercise: None,
+            student: None,
             hidden: Vec::new(),
             meshes: MeshView::Both,
             control: None,

@@ -9,13 +9,15 @@
 
 import { after, before, describe, test } from "node:test";
 import assert from "node:assert/strict";
-import { mkdirSync } from "node:fs";
+import { mkdirSync, readFileSync } from "node:fs";
+import { pathToFileURL } from "node:url";
 
 import { serve } from "./server.js";
 import { BACKENDS, launch, openPage } from "./browser.js";
 import { assertAxeClean, assertNoHorizontalOverflow } from "./checks.js";
 
 const ART = new URL("../../test-artifacts/", import.meta.url).pathname;
+const WEB = new URL("../../web/", import.meta.url).pathname;
 mkdirSync(ART, { recursive: true });
 
 /** The right ³₄T of LittleRA in the document's reading (θ₄ the joint variable, its −90° offset inside), mm. */
@@ -333,6 +335,144 @@ for (const backend of BACKENDS) {
         assert.deepEqual(errors, [], `exercise ${k + 1}`);
         await page.close();
       }
+    });
+
+    test("a class: variants from the roster and the ID, hand-ins downloaded, 60 re-graded into the gradebook", async (t) => {
+      // ---- the instructor: τ at the state and ³₄T; each student's q within ±15°.
+      const { page: teacher, errors: teacherErrors } = await openPage(browser,
+        `${server.url}index.html#v=2&model=littlera&q=20,60,-40,30,45&qd=30,-20,40,15,-25&qdd=60,40,-50,30,20&step=7`);
+      await teacher.locator("#panel-exercise > summary").click();
+      const compose = teacher.locator("#exercise-body");
+      await compose.locator('[data-part="compose-title"]').fill("Torques, each their own");
+      await compose.locator('[data-part="compose-units"]').selectOption("m");
+      await compose.locator('[data-action="compose-kind"]').selectOption("tau");
+      await compose.locator('[data-param="symbolic"]').uncheck();
+      await compose.locator('[data-action="add-item"]').click();
+      await compose.locator('[data-action="compose-kind"]').selectOption("link-transform");
+      await compose.locator('[data-param="joint"]').selectOption("4");
+      await compose.locator('[data-action="add-item"]').click();
+      await compose.locator('[data-part="compose-vary"]').fill("15");
+      await compose.locator('[data-part="compose-base"]').fill(`${server.url}index.html`);
+      await compose.locator('[data-action="make-link"]').click();
+      await compose.locator('[data-part="link-row"]:not([hidden])').waitFor();
+      const link = await compose.locator('[data-part="exercise-link"]').inputValue();
+      const description = JSON.parse(Buffer.from(link.split("exercise=v1.")[1], "base64url").toString());
+      assert.equal(description.variants.q.length, 5);
+      // The roster: each student's variant, and the personal links.
+      await compose.locator('[data-part="roster"]').fill("name,id\nAna Li,s1001\n\"Chen, Bo\",s1002\n");
+      await compose.locator('[data-action="roster"]').click();
+      await compose.locator('[data-part="roster-table"] tbody tr').nth(1).waitFor();
+      const rosterQ = await compose.locator('[data-part="roster-table"] tbody tr').evaluateAll((trs) =>
+        trs.map((tr) => [...tr.querySelectorAll("td")].slice(1).map((td) => td.textContent)));
+      assert.notDeepEqual(rosterQ[0], rosterQ[1], "two students, two states");
+      const [dl] = await Promise.all([teacher.waitForEvent("download"), compose.locator('[data-action="download-links"]').click()]);
+      const linksCsv = readFileSync(await dl.path(), "utf8");
+      assert.equal(linksCsv.split("\r\n")[0], "Name,ID,Link");
+      assert.ok(linksCsv.includes(`"Chen, Bo",s1002,${link}&student=s1002\r\n`), linksCsv);
+
+      // ---- Ana opens her personal link: her own state, stated; τ there checks right.
+      const { page: ana, errors: anaErrors } = await openPage(browser, `${link}&student=s1001`);
+      assert.equal(await ana.evaluate(() => window.littlera.state.student), "s1001", "the link's student=");
+      await ana.waitForFunction((q0) => /^Your own state \(ID s1001\)/.test(document.querySelector('#exercise-body [data-part="exercise-state"]')?.textContent) &&
+        window.littlera.state.q[0] !== q0, description.state.q[0]);
+      const anaState = await ana.evaluate(() => window.littlera.state);
+      assert.notDeepEqual(anaState.q, description.state.q, "her variant, not the exercise's state");
+      assert.deepEqual(anaState.q.map((x) => `${(x * 180 / Math.PI).toFixed(0)}°`), rosterQ[0].map((x) => x.replace("−", "-")), "the roster's state for s1001");
+      assert.match(await ana.locator('#exercise-body [data-part="exercise-state"]').textContent(), /^Your own state \(ID s1001\): q = \(/);
+      const tauOf = (page) => page.evaluate(() => {
+        const s = window.littlera.state;
+        return window.littlera.robot.rne(s.q, s.qd, s.qdd).tau.map((x) => x.toPrecision(12)).join(", ");
+      });
+      const anaTau = await tauOf(ana);
+      const anaItems = ana.locator("#exercise-body li.exercise-item");
+      await anaItems.nth(0).locator('[data-part="answer"]').fill(anaTau);
+      assert.equal(await verdictAfter(anaItems.nth(0), () => anaItems.nth(0).locator('button[data-action="check"]').click()), "true");
+      await anaItems.nth(1).locator('button[data-action="reveal"]').click();
+      await anaItems.nth(1).locator('[data-part="revealed-value"]').waitFor();
+      await ana.locator('#exercise-body [data-part="student"]').fill("Ana Li");
+      await ana.waitForFunction(() => /1 of 2 right, 1 revealed/.test(document.querySelector('#exercise-body [data-part="progress"]').textContent));
+      const [anaDl] = await Promise.all([ana.waitForEvent("download"), ana.locator('#exercise-body [data-action="download-hand-in"]').click()]);
+      const anaHandIn = JSON.parse(readFileSync(await anaDl.path(), "utf8"));
+      assert.equal(anaDl.suggestedFilename(), "hand-in-s1001.json");
+      assert.deepEqual([anaHandIn.student, anaHandIn.id, anaHandIn.items.map((i) => i.outcome)], ["Ana Li", "s1001", ["right", "revealed"]]);
+      await ana.screenshot({ path: `${ART}coursework-variant-${backend}.png` });
+      assert.deepEqual(anaErrors, []);
+      await ana.close();
+
+      // ---- Bo opens the plain link, types his ID, then Ana's numbers: wrong for his variant.
+      const { page: bo, errors: boErrors } = await openPage(browser, link);
+      assert.match(await bo.locator('#exercise-body [data-part="exercise-state"]').textContent(), /enter your student ID/);
+      await bo.locator('#exercise-body [data-part="student-id"]').fill("s1002");
+      await bo.locator('#exercise-body [data-part="student-id"]').dispatchEvent("change");
+      await bo.waitForFunction(() => window.littlera.state.student === "s1002");
+      await bo.waitForFunction((q0) => /^Your own state \(ID s1002\)/.test(document.querySelector('#exercise-body [data-part="exercise-state"]')?.textContent) &&
+        window.littlera.state.q[0] !== q0, description.state.q[0]);
+      assert.deepEqual((await bo.evaluate(() => window.littlera.state.q)).map((x) => `${(x * 180 / Math.PI).toFixed(0)}°`), rosterQ[1].map((x) => x.replace("−", "-")));
+      const boItems = bo.locator("#exercise-body li.exercise-item");
+      await boItems.nth(0).locator('[data-part="answer"]').fill(anaTau);
+      assert.equal(await verdictAfter(boItems.nth(0), () => boItems.nth(0).locator('button[data-action="check"]').click()), "false");
+      await bo.locator('#exercise-body [data-part="student"]').fill("Chen, Bo");
+      const [boDl] = await Promise.all([bo.waitForEvent("download"), bo.locator('#exercise-body [data-action="download-hand-in"]').click()]);
+      const boHandIn = readFileSync(await boDl.path()); // read before the page closes (its downloads go with it)
+      assert.deepEqual(boErrors, []);
+      await bo.close();
+
+      // ---- 58 more hand-ins made with the same package: right, wrong, blank, revealed.
+      const api = await import(pathToFileURL(`${WEB}pkg-extra/littlera.js`).href);
+      await api.default({ module_or_path: readFileSync(`${WEB}pkg-extra/littlera_bg.wasm`) });
+      const ex = api.Exercise.fromLink(link);
+      const arm = ex.robot();
+      const kinds = ["right", "wrong", "blank", "revealed"];
+      const more = [];
+      for (let k = 0; k < 58; k++) {
+        const id = `s${2000 + k}`;
+        const s = ex.variant(id);
+        const tau = arm.rne(s.q, s.qd, s.qdd).tau.map((x) => x.toPrecision(12)).join(", ");
+        const kind = kinds[k % 4];
+        const items = [
+          { answer: kind === "wrong" ? "1, 2, 3, 4, 5" : kind === "blank" ? "" : tau, outcome: kind === "right" ? "right" : kind === "revealed" ? "revealed" : "open" },
+          { answer: "", outcome: "open" },
+        ];
+        more.push(JSON.stringify(ex.handIn(`Student ${k}`, id, "2026-12-25T10:00:00Z", items)));
+      }
+      await compose.locator('[data-part="hand-in-files"]').setInputFiles([
+        { name: "hand-in-s1001.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(anaHandIn)) },
+        { name: "hand-in-s1002.json", mimeType: "application/json", buffer: boHandIn }]);
+      await compose.locator('[data-part="hand-ins"]').fill(more.join("\n"));
+      await compose.locator('[data-part="grade-status"]').evaluate((e) => { e.textContent = ""; });
+      await compose.locator('[data-action="grade"]').click();
+      await teacher.waitForFunction(() => document.querySelector('#exercise-body [data-part="grade-status"]').textContent !== "");
+      assert.equal(await compose.locator('[data-part="grade-status"]').getAttribute("class"), "status good",
+        await compose.locator('[data-part="grade-status"]').textContent());
+      const ms = Number(await compose.locator('[data-part="grade-status"]').getAttribute("data-ms"));
+      t.diagnostic(`graded 60 hand-ins in the page in ${ms} ms (${backend})`);
+      const table = await compose.locator('[data-part="gradebook"] tbody tr').evaluateAll((trs) => trs.map((tr) => ({
+        id: tr.dataset.id, marks: [...tr.querySelectorAll("td[data-mark]")].map((td) => td.dataset.mark),
+        flags: tr.querySelector('[data-part="flags"]').textContent,
+      })));
+      assert.equal(table.length, 60);
+      const byId = Object.fromEntries(table.map((r) => [r.id, r]));
+      assert.deepEqual(byId.s2000.marks, ["right", "blank"]);
+      assert.deepEqual(byId.s2001.marks, ["wrong", "blank"]);
+      assert.deepEqual(byId.s2002.marks, ["blank", "blank"]);
+      assert.deepEqual(byId.s2003.marks, ["revealed", "blank"]);
+      assert.deepEqual(byId.s1001.marks, ["right", "revealed"], "Ana: right, and the revealed item stays revealed");
+      assert.deepEqual(byId.s1002.marks, ["wrong", "blank"]);
+      assert.match(byId.s1002.flags, /item 1: right for Ana Li \(s1001\)'s variant, not their own/);
+      assert.match(byId.s2001.flags, /^item 1: the same wrong answer as Student 5 \(s2005\), Student 9 \(s2009\), Student 13 \(s2013\) and 11 more$/);
+      assert.equal(byId.s2000.flags, "");
+      const [gradebook] = await Promise.all([teacher.waitForEvent("download"), compose.locator('[data-action="download-gradebook"]').click()]);
+      const csv = readFileSync(await gradebook.path(), "utf8");
+      // The page shows the same text (a text area's value has its line ends as LF).
+      assert.equal(await compose.locator('[data-part="gradebook-csv"]').inputValue(), csv.replaceAll("\r\n", "\n"));
+      const lines = csv.split("\r\n");
+      assert.equal(lines[0], "Student,ID,Score,Out of,\"1. τ, at the exercise's state\",\"2. ³₄T, symbolically\",Handed in,Flags");
+      assert.ok(lines.includes("Student 0,s2000,1,2,right,blank,2026-12-25T10:00:00Z,"), csv.slice(0, 400));
+      await compose.locator(".class-tools").screenshot({ path: `${ART}coursework-gradebook-${backend}.png` });
+      ex.free();
+      arm.free();
+      assert.deepEqual(teacherErrors, []);
+      await teacher.close();
     });
 
     test("a damaged exercise link says so and leaves the page working", async () => {

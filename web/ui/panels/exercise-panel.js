@@ -25,6 +25,7 @@ import { loadExtra } from "../extra.js";
 import { answerForm, errorHtml, fillForm, readForm, reportHtml, saveForm } from "./check-form.js";
 import { decodeExercise, hiddenOf, isSymbolic, itemTitle, maskAnswers, quantityTitle } from "./exercise-items.js";
 import { stepGroup } from "./rne.js";
+import { classAction, classHtml, download, readHandInFiles } from "./exercise-class.js";
 
 const KINDS = ["link-transform", "transform", "jacobian", "rne", "tau", "gravity", "mass-matrix", "ik"];
 const RNE = ["omega", "v", "vc", "omegadot", "vdot", "vcdot", "F", "N", "f", "n", "tau"];
@@ -61,7 +62,7 @@ function keep(local) {
   if (!local.code || !local.desc) return;
   try {
     const items = local.items.map(({ status, form }) => ({ status, form }));
-    localStorage.setItem(storeKey(local.code), JSON.stringify({ student: local.student ?? "", items }));
+    localStorage.setItem(storeKey(local.code), JSON.stringify({ student: local.student ?? "", id: local.studentId ?? "", items }));
   } catch {
     // Storage full or refused (a private window): the work lasts as long as the page.
   }
@@ -86,7 +87,10 @@ function progress(ctx) {
           if (x?.form && typeof x.form.text === "string") local.items[k].form = x.form;
         });
         local.student = typeof w.student === "string" ? w.student : "";
+        local.studentId = typeof w.id === "string" ? w.id : "";
       }
+      // A personal link's ID wins over the one kept.
+      if (state.student) local.studentId = state.student;
     } catch (e) {
       local.desc = null;
       local.items = [];
@@ -103,7 +107,7 @@ function progress(ctx) {
 function checkItem(ctx, ex, robot, li, k) {
   const item = ctx.local.items[k];
   const { text, options } = readForm(li);
-  const report = ex.check(robot, k, text, options);
+  const report = ex.check(robot, k, text, options, ctx.local.studentId || undefined);
   item.report = reportHtml(report, ctx.t);
   li.querySelector('[data-part="report"]').innerHTML = item.report;
   return report.allRight;
@@ -143,6 +147,12 @@ export default {
       if (b) act(root, ctx, b).catch((err) => console.error(err));
     });
     root.addEventListener("change", (e) => {
+      if (e.target.dataset.part === "student-id") {
+        ctx.local.studentId = e.target.value.trim();
+        keep(ctx.local);
+        applyVariant(ctx).catch((err) => console.error(err));
+      }
+      if (e.target.dataset.part === "hand-in-files") readHandInFiles(e.target, ctx).catch((err) => console.error(err));
       if (e.target.dataset.action === "compose-kind") {
         ctx.local.kind = e.target.value;
         showKindFields(root, ctx.local.kind);
@@ -203,12 +213,16 @@ function buildStudent(root, ctx) {
     </li>`).join("");
   root.innerHTML = `${heading(options.level || 0, esc(local.desc.title || t("exercise.untitled")), { html: true, cls: "exercise-title" })}
     <p class="hint">${esc(t("exercise.studentIntro", { n: local.desc.items.length }))}</p>
-    ${local.desc.state ? `<p class="readout" data-part="exercise-state">${esc(t("exercise.state", { state: stateText(ctx, local.desc.state) }))}</p>` : ""}
+    <p class="readout" data-part="exercise-state"></p>
+    <p class="readout" data-part="progress" aria-live="polite"></p>
     <ol class="exercise-items">${items}</ol>
     <div class="exercise-summary">
       <div class="row"><label><span>${esc(t("exercise.name"))}</span> <input type="text" data-part="student" size="20" autocomplete="name"></label>
-        <button type="button" data-action="copy-summary">${esc(t("exercise.copySummary"))}</button>
+        <label><span>${esc(t("exercise.studentId"))}</span> <input type="text" data-part="student-id" size="10" autocomplete="off" spellcheck="false"></label></div>
+      <div class="row"><button type="button" data-action="copy-summary">${esc(t("exercise.copySummary"))}</button>
+        <button type="button" data-action="download-hand-in">${esc(t("exercise.downloadHandIn"))}</button>
         <span role="status" data-part="copy-status"></span></div>
+      <p class="hint">${esc(t("exercise.handInIntro"))}</p>
       <textarea readonly rows="5" data-part="summary-text" aria-label="${esc(t("exercise.summaryLabel"))}"></textarea>
     </div>`;
   local.items.forEach((item, k) => {
@@ -217,7 +231,9 @@ function buildStudent(root, ctx) {
     box.querySelector('[data-part="report"]').innerHTML = item.report;
   });
   if (local.student) root.querySelector('[data-part="student"]').value = local.student;
+  if (local.studentId) root.querySelector('[data-part="student-id"]').value = local.studentId;
   updateSummary(root, ctx);
+  if (local.desc.variants && local.studentId) applyVariant(ctx).catch((err) => console.error(err));
   showDone(root, ctx).catch((err) => console.error(err));
 }
 
@@ -249,7 +265,7 @@ async function showDone(root, ctx) {
       }
     }
     if (item.status === "revealed") {
-      li.querySelector('[data-part="revealed"]').innerHTML = revealedHtml(ctx, local.desc.items[k], robot);
+      li.querySelector('[data-part="revealed"]').innerHTML = revealedHtml(ctx, local.desc.items[k], robot, ex);
     }
   });
   if (reopened) {
@@ -269,10 +285,43 @@ function updateStudent(root, ctx) {
     li.dataset.status = item.status;
     li.querySelector('[data-part="item-status"]').textContent = t(`exercise.status.${item.status}`);
   });
+  const stateLine = root.querySelector('[data-part="exercise-state"]');
+  if (stateLine) {
+    const variants = Boolean(local.desc.variants);
+    stateLine.textContent = !local.desc.state ? ""
+      : variants && !local.variant ? t("exercise.enterId")
+      : t(variants ? "exercise.variantState" : "exercise.state", { id: local.studentId, state: stateText(ctx, local.variant ?? local.desc.state) });
+  }
+  const progressLine = root.querySelector('[data-part="progress"]');
+  if (progressLine) progressLine.textContent = progressText(local, t);
   // The 3D view leaves the open items' vectors out.
   const { vectors } = hiddenOf(local.desc, openItems(local), ctx.results.rne().steps, ctx.model.joints);
   const same = JSON.stringify(vectors) === JSON.stringify(ctx.state.hidden ?? []);
   if (!same) queueMicrotask(() => ctx.set({ hidden: vectors }, "exercise"));
+}
+
+/**
+ * The student's variant (their own state, drawn from their ID by the core)
+ * set as the page's state, so every panel shows it; the exercise's own state
+ * for an empty ID.
+ */
+async function applyVariant(ctx) {
+  const local = progress(ctx);
+  if (!local.desc?.variants) return;
+  const { ex } = await exerciseOf(ctx.state.exercise);
+  const s = ex.variant(local.studentId || "");
+  local.variant = local.studentId ? s : null;
+  ctx.set({ student: local.studentId || null, q: s.q, qd: s.qd, qdd: s.qdd }, "exercise");
+}
+
+/** The student's hand-in: every answer as typed (checked or not), each item's outcome, their name and ID, the time. */
+function handIn(root, ctx, ex) {
+  const local = progress(ctx);
+  local.student = root.querySelector('[data-part="student"]')?.value ?? "";
+  const items = local.items.map((i) => ({
+    answer: i.form?.text ?? "", units: i.form?.units ?? "", theta: i.form?.theta ?? "", symbols: i.form?.symbols ?? "", outcome: i.status,
+  }));
+  return ex.handIn(local.student, local.studentId ?? "", new Date().toISOString(), items);
 }
 
 /** The summary and its code, once the extra package has the exercise. */
@@ -304,9 +353,9 @@ function stateText(ctx, s) {
 }
 
 /** The kit's value of item k, at the exercise's state (or the page's, for a symbolic item): after Reveal. */
-function revealedHtml(ctx, item, robot) {
+function revealedHtml(ctx, item, robot, ex) {
   const { t } = ctx;
-  const s = isSymbolic(item, ctx.local.desc) || !ctx.local.desc.state ? ctx.state : ctx.local.desc.state;
+  const s = isSymbolic(item, ctx.local.desc) || !ctx.local.desc.state ? ctx.state : ex.variant(ctx.local.studentId || "");
   const state = { q: s.q, qd: s.qd ?? ctx.state.qd, qdd: s.qdd ?? ctx.state.qdd };
   const units = ctx.local.desc.options?.units ?? "m";
   // The checker's own expected values: an answer of zeros, checked at that one state.
@@ -345,7 +394,7 @@ async function act(root, ctx, b) {
         if (item.status === "revealed") out.insertAdjacentHTML("afterbegin", `<p class="hint" data-part="revealed-note">${esc(ctx.t("exercise.revealedNoCount"))}</p>`);
       } else {
         if (item.status === "open") item.status = "revealed";
-        li.querySelector('[data-part="revealed"]').innerHTML = revealedHtml(ctx, local.desc.items[k], robot);
+        li.querySelector('[data-part="revealed"]').innerHTML = revealedHtml(ctx, local.desc.items[k], robot, ex);
       }
     } catch (e) {
       out.innerHTML = errorHtml(e?.message || String(e));
@@ -353,6 +402,13 @@ async function act(root, ctx, b) {
     keep(local);
     updateSummary(root, ctx);
     ctx.set({}, "exercise"); // the panels draw what is no longer hidden
+  } else if (action === "download-hand-in") {
+    const { ex } = await exerciseOf(ctx.state.exercise);
+    const h = handIn(root, ctx, ex);
+    download(`${JSON.stringify(h, null, 1)}\n`, `hand-in-${(h.id || h.student || "exercise").replace(/[^\w.-]+/g, "_")}.json`, "application/json");
+    root.querySelector('[data-part="copy-status"]').textContent = ctx.t("exercise.handInSaved");
+  } else if (await classAction(root, ctx, action)) {
+    // the class tools' (exercise-class.js)
   } else if (action === "copy-summary") {
     const field = root.querySelector('[data-part="summary-text"]');
     await updateSummary(root, ctx);
@@ -402,6 +458,7 @@ function buildCompose(root, ctx) {
     <p data-part="compose-arm"></p>
     <div class="row">
       <label><input type="checkbox" data-part="compose-state" checked> ${esc(t("exercise.withState"))}</label>
+      <label><span>${esc(t("exercise.vary"))}</span> <input type="text" inputmode="decimal" data-part="compose-vary" size="4" value="0"> °</label>
       <label><span>${esc(t("check.units"))}</span> <select data-part="compose-units">${opts(["mm", "m"], ctx.u.si ? "m" : "mm")}</select></label>
       <label><span>${esc(t("check.theta"))}</span> <select data-part="compose-theta">${opts(["joint", "dh"], "joint", (x) => t(x === "joint" ? "check.thetaJoint" : "check.thetaDh"))}</select></label>
     </div>
@@ -423,6 +480,8 @@ function buildCompose(root, ctx) {
         <button type="button" data-action="add-item">${esc(t("exercise.add"))}</button></div>
     </fieldset>
     <ol class="compose-items" data-part="compose-items"></ol>
+    <div class="row"><label><span>${esc(t("exercise.base"))}</span> <input type="url" data-part="compose-base" size="36"
+      value="${esc(location.href.split("#")[0])}" spellcheck="false"></label></div>
     <div class="row"><button type="button" data-action="make-link">${esc(t("exercise.makeLink"))}</button></div>
     <p class="status" data-part="compose-status" role="status"></p>
     <div class="row" data-part="link-row" hidden>
@@ -436,7 +495,8 @@ function buildCompose(root, ctx) {
         <label><span>${esc(t("exercise.code"))}</span> <input type="text" data-part="verify-code" size="10" spellcheck="false"></label>
         <button type="button" data-action="verify">${esc(t("exercise.verify"))}</button></div>
       <p class="status" data-part="verify-status" role="status"></p>
-    </fieldset>`;
+    </fieldset>
+    ${classHtml(t, id)}`;
   showKindFields(root, local.kind);
   const symbolic = root.querySelector('[data-param="symbolic"]');
   symbolic.checked = ["link-transform", "transform"].includes(local.kind);
@@ -506,6 +566,15 @@ function description(root, ctx) {
     items: local.draft.items.map((i) => ({ ...i, symbolic: withState ? i.symbolic : i.quantity.kind !== "ik" })),
   };
   if (withState) desc.state = { q: state.q, qd: state.qd, qdd: state.qdd };
+  // Each student's own q: the page's, ± the degrees asked, within the joints' limits (revolute joints).
+  const vary = Number(root.querySelector('[data-part="compose-vary"]').value) || 0;
+  if (withState && vary > 0) {
+    const d = (vary * Math.PI) / 180;
+    desc.variants = {
+      q: ctx.model.joints.map((j, i) => (j.type === "revolute"
+        ? [Math.max(ctx.limits[i][0], state.q[i] - d), Math.min(ctx.limits[i][1], state.q[i] + d)] : null)),
+    };
+  }
   return desc;
 }
 
@@ -528,7 +597,7 @@ async function makeLink(root, ctx) {
   try {
     const { Exercise } = await loadExtra();
     const ex = Exercise.fromJson(description(root, ctx));
-    const url = exerciseUrl(ex.link());
+    const url = exerciseUrl(ex.link(), root.querySelector('[data-part="compose-base"]').value || location.href);
     ex.free();
     root.querySelector('[data-part="exercise-link"]').value = url;
     root.querySelector('[data-part="open-link"]').href = url;

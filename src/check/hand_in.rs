@@ -1,0 +1,521 @@
+//! Hand-ins the instructor re-grades: what a student hands in (every typed
+//! answer, checked or not, and which items they revealed), re-checked on the
+//! instructor's page by the same checker at the student's own variant, into a
+//! gradebook.
+//!
+//! A static page holds no secret, so a student's page cannot certify a mark:
+//! a verification code can be forged by anyone who reads the kit's source.
+//! The hand-in carries the answers themselves, and grading checks them again,
+//! so what counts is what the student typed. Grading also flags what a page
+//! alone cannot stop: a code that does not match the outcomes handed in, an
+//! item claimed right that does not check right, two hand-ins with the same
+//! wrong answer, and an answer that is wrong for the student's own variant but
+//! right for another student's (copied numbers).
+//!
+//! ```text
+//! { "handIn": 1, "exercise": "v1.eyJ...", "student": "Ana Li", "id": "s1234",
+//!   "time": "2026-12-25T10:00:00Z", "code": "57G9-N6BE-A2",
+//!   "items": [ { "answer": "c1, -s1, 0, 0; ...", "units": "mm", "theta": "joint",
+//!                "symbols": "", "outcome": "right" }, ... ] }
+//! ```
+
+use serde::Serialize;
+use serde_json::{json, Map, Value};
+
+use super::exercise::{Exercise, Outcome};
+use super::fields::{describe, Object};
+use super::quantity::Quantity;
+use super::{Answer, Status};
+use crate::model::Model;
+use crate::Data;
+
+/// The hand-in format this module writes.
+pub const FORMAT: u64 = 1;
+
+/// One item as handed in.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Answered {
+    /// The answer as typed ("" if none).
+    pub answer: String,
+    /// How it is read: `{ units, theta, symbols }` as the student chose them
+    /// (the exercise's own where absent).
+    pub options: Value,
+    /// Right, open or revealed, as the student's page had it.
+    pub outcome: Outcome,
+}
+
+/// A student's hand-in.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HandIn {
+    /// The exercise's link code (`v1.…`).
+    pub exercise: String,
+    /// The student's name, as typed.
+    pub student: String,
+    /// The student's ID (their variant's seed), "" if none.
+    pub id: String,
+    /// When it was handed in, as the student's browser gave it (ISO 8601).
+    pub time: String,
+    /// The verification code the page made for these outcomes.
+    pub code: String,
+    /// One per item.
+    pub items: Vec<Answered>,
+}
+
+impl HandIn {
+    /// Reads a hand-in's JSON (see the module docs).
+    pub fn read(v: &Value, place: &str) -> Result<HandIn, String> {
+        let o = Object::read(
+            v,
+            place,
+            &[
+                "handIn", "exercise", "student", "id", "time", "code", "items",
+            ],
+        )?;
+        match o.get("handIn") {
+            Some(Value::Number(n)) if n.as_u64() == Some(FORMAT) => {}
+            Some(other) => {
+                return Err(format!(
+                    "{}: format {} is not one this kit reads (1)",
+                    o.place("handIn"),
+                    describe(other)
+                ))
+            }
+            None => {
+                return Err(format!(
+                    "{}: missing (a hand-in starts {{ \"handIn\": 1, ... }})",
+                    o.place("handIn")
+                ))
+            }
+        }
+        let text = |key: &str| -> Result<String, String> {
+            Ok(o.text(key)?.unwrap_or_default().to_string())
+        };
+        let exercise = o
+            .text("exercise")?
+            .ok_or_else(|| format!("{}: missing (the exercise's link)", o.place("exercise")))?
+            .to_string();
+        let items = read_items(
+            o.require("items", "an array of { answer, outcome, ... }")?,
+            &o.place("items"),
+        )?;
+        Ok(HandIn {
+            exercise,
+            student: text("student")?,
+            id: text("id")?,
+            time: text("time")?,
+            code: text("code")?,
+            items,
+        })
+    }
+
+    /// The JSON [`HandIn::read`] reads.
+    #[must_use]
+    pub fn to_json(&self) -> Value {
+        json!({
+            "handIn": FORMAT,
+            "exercise": self.exercise,
+            "student": self.student,
+            "id": self.id,
+            "time": self.time,
+            "code": self.code,
+            "items": self.items.iter().map(|i| {
+                let mut v = i.options.clone();
+                v["answer"] = json!(i.answer);
+                v["outcome"] = json!(i.outcome.name());
+                v
+            }).collect::<Vec<_>>(),
+        })
+    }
+}
+
+/// The items of a hand-in: `[{ answer, units?, theta?, symbols?, outcome? }]`.
+pub fn read_items(v: &Value, place: &str) -> Result<Vec<Answered>, String> {
+    let Value::Array(list) = v else {
+        return Err(format!(
+            "{place}: expected an array of {{ answer, outcome, ... }}, got {}",
+            describe(v)
+        ));
+    };
+    let mut items = Vec::with_capacity(list.len());
+    for (k, item) in list.iter().enumerate() {
+        let at = format!("{place}[{k}]");
+        let i = Object::read(
+            item,
+            &at,
+            &["answer", "units", "theta", "symbols", "outcome"],
+        )?;
+        let mut options = Map::new();
+        for key in ["units", "theta", "symbols"] {
+            match i.get(key) {
+                None | Some(Value::Null) => {}
+                Some(Value::String(s)) if s.is_empty() => {}
+                Some(v) => {
+                    options.insert(key.to_string(), v.clone());
+                }
+            }
+        }
+        let outcome = match i.get("outcome") {
+            Some(v) => Outcome::read(v, &i.place("outcome"))?,
+            None => Outcome::Open,
+        };
+        items.push(Answered {
+            answer: i.text("answer")?.unwrap_or_default().to_string(),
+            options: Value::Object(options),
+            outcome,
+        });
+    }
+    Ok(items)
+}
+
+/// An item's mark on re-grading.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Mark {
+    /// Checks right at the student's own variant, and was not revealed.
+    Right,
+    /// Does not check right (or could not be read).
+    Wrong,
+    /// Nothing typed.
+    Blank,
+    /// The student revealed it: it never counts, whatever was typed.
+    Revealed,
+}
+
+/// One hand-in re-graded.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Graded {
+    /// The student's name.
+    pub student: String,
+    /// Their ID.
+    pub id: String,
+    /// When they handed in.
+    pub time: String,
+    /// One per item.
+    pub marks: Vec<Mark>,
+    /// Per item, the first hint or message of an entry not right ("" if none).
+    pub notes: Vec<String>,
+    /// Items right.
+    pub score: usize,
+    /// What grading found that a mark does not say.
+    pub flags: Vec<String>,
+}
+
+impl Exercise {
+    /// A hand-in of this exercise: the answers and outcomes, and the code
+    /// the page gives for them.
+    pub fn hand_in(
+        &self,
+        student: &str,
+        id: &str,
+        time: &str,
+        items: Vec<Answered>,
+    ) -> Result<HandIn, String> {
+        let outcome: Vec<Outcome> = items.iter().map(|i| i.outcome).collect();
+        let code = self.code(&outcome, student)?;
+        Ok(HandIn {
+            exercise: self.link(),
+            student: student.trim().to_string(),
+            id: id.trim().to_string(),
+            time: time.to_string(),
+            code,
+            items,
+        })
+    }
+
+    /// Re-grades `hand_ins` (of this exercise; another's is an error naming
+    /// it): each answer checked again at its student's variant, then the
+    /// flags across the class (see the module docs).
+    pub fn grade(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        hand_ins: &[HandIn],
+    ) -> Result<Vec<Graded>, String> {
+        let link = self.link();
+        let n = self.items.len();
+        for (h, hand_in) in hand_ins.iter().enumerate() {
+            let theirs = Exercise::from_link(&hand_in.exercise)
+                .map_err(|e| format!("handIns[{h}] ({}): {e}", hand_in.student))?;
+            if theirs.link() != link {
+                return Err(format!(
+                    "handIns[{h}] ({}): a hand-in of another exercise ({:?})",
+                    hand_in.student, theirs.title
+                ));
+            }
+            if hand_in.items.len() != n {
+                return Err(format!(
+                    "handIns[{h}] ({}): {} items but the exercise has {n}",
+                    hand_in.student,
+                    hand_in.items.len()
+                ));
+            }
+        }
+        let mut out = Vec::with_capacity(hand_ins.len());
+        for hand_in in hand_ins {
+            out.push(self.grade_one(model, data, hand_in)?);
+        }
+        self.flag_copies(model, data, hand_ins, &mut out)?;
+        Ok(out)
+    }
+
+    fn grade_one(&self, model: &Model, data: &mut Data, h: &HandIn) -> Result<Graded, String> {
+        let mut marks = Vec::with_capacity(h.items.len());
+        let mut notes = Vec::with_capacity(h.items.len());
+        let mut flags = Vec::new();
+        if self.variants.is_some() && h.id.is_empty() {
+            flags.push("no ID: graded at the exercise's own state".to_string());
+        }
+        let outcome: Vec<Outcome> = h.items.iter().map(|i| i.outcome).collect();
+        if self.verify(&h.code, &h.student).as_deref() != Some(&outcome[..]) {
+            flags.push(
+                "the code does not stand for these outcomes (changed by hand, or another name)"
+                    .to_string(),
+            );
+        }
+        for (k, item) in h.items.iter().enumerate() {
+            let (mark, note) = self.mark(model, data, k, item, &h.id)?;
+            if item.outcome == Outcome::Right && mark == Mark::Wrong {
+                flags.push(format!(
+                    "item {}: right on the student's page, wrong on re-grading",
+                    k + 1
+                ));
+            }
+            marks.push(mark);
+            notes.push(note);
+        }
+        Ok(Graded {
+            student: h.student.clone(),
+            id: h.id.clone(),
+            time: h.time.clone(),
+            score: marks.iter().filter(|m| **m == Mark::Right).count(),
+            marks,
+            notes,
+            flags,
+        })
+    }
+
+    /// Item `k`'s mark for `item` at student `id`'s variant, with its note.
+    fn mark(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        k: usize,
+        item: &Answered,
+        id: &str,
+    ) -> Result<(Mark, String), String> {
+        if item.outcome == Outcome::Revealed {
+            return Ok((Mark::Revealed, String::new()));
+        }
+        if item.answer.trim().is_empty() {
+            return Ok((Mark::Blank, String::new()));
+        }
+        let options = self
+            .options_with(&item.options, model)
+            .map_err(|e| format!("item {}: {e}", k + 1))?;
+        let report = self.check_for(
+            model,
+            data,
+            k,
+            &Answer::Text(item.answer.clone()),
+            Some(&options),
+            id,
+        )?;
+        if report.all_right {
+            return Ok((Mark::Right, String::new()));
+        }
+        let first = report.entries.iter().find(|e| e.status != Status::Right);
+        let note = first.map_or_else(String::new, |e| {
+            let what = e.hint.clone().unwrap_or_else(|| e.message.clone());
+            format!("({}, {}): {what}", e.row, e.col)
+        });
+        Ok((Mark::Wrong, note))
+    }
+
+    /// Flags two hand-ins with the same wrong answer to an item, and an answer
+    /// at the state that is wrong for its student's variant but right for
+    /// another student's.
+    fn flag_copies(
+        &self,
+        model: &Model,
+        data: &mut Data,
+        hand_ins: &[HandIn],
+        graded: &mut [Graded],
+    ) -> Result<(), String> {
+        let squeeze = |s: &str| s.split_whitespace().collect::<String>();
+        for k in 0..self.items.len() {
+            let wrong: Vec<usize> = (0..hand_ins.len())
+                .filter(|&h| graded[h].marks[k] == Mark::Wrong)
+                .collect();
+            for &h in &wrong {
+                let same: Vec<String> = wrong
+                    .iter()
+                    .filter(|&&g| {
+                        g != h
+                            && squeeze(&hand_ins[h].items[k].answer)
+                                == squeeze(&hand_ins[g].items[k].answer)
+                    })
+                    .map(|&g| who(&hand_ins[g]))
+                    .collect();
+                if !same.is_empty() {
+                    graded[h].flags.push(format!(
+                        "item {}: the same wrong answer as {}",
+                        k + 1,
+                        some_of(&same)
+                    ));
+                }
+            }
+            let at_state =
+                !self.items[k].symbolic && !matches!(self.items[k].quantity, Quantity::Ik(_));
+            if !at_state || self.variants.is_none() {
+                continue;
+            }
+            for &h in &wrong {
+                for (g, other) in hand_ins.iter().enumerate() {
+                    if g == h || other.id.is_empty() || other.id == hand_ins[h].id {
+                        continue;
+                    }
+                    let (mark, _) = self.mark(model, data, k, &hand_ins[h].items[k], &other.id)?;
+                    if mark == Mark::Right {
+                        graded[h].flags.push(format!(
+                            "item {}: right for {}'s variant, not their own",
+                            k + 1,
+                            who(other)
+                        ));
+                        break;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Names as a flag lists them: the first three, then how many more.
+fn some_of(names: &[String]) -> String {
+    match names.len() {
+        0..=3 => names.join(", "),
+        n => format!("{} and {} more", names[..3].join(", "), n - 3),
+    }
+}
+
+/// A student as flags name them: "Ana Li (s1234)".
+fn who(h: &HandIn) -> String {
+    match (h.student.is_empty(), h.id.is_empty()) {
+        (false, false) => format!("{} ({})", h.student, h.id),
+        (false, true) => h.student.clone(),
+        (true, false) => h.id.clone(),
+        (true, true) => "a student with no name".to_string(),
+    }
+}
+
+/// The gradebook as CSV (RFC 4180): a row per student, `Student, ID, Score,
+/// Out of`, each item's mark, the time handed in and the flags; columns a
+/// Canvas or Moodle import maps by name.
+#[must_use]
+pub fn gradebook_csv(exercise: &Exercise, model: &Model, graded: &[Graded]) -> String {
+    let mut rows = Vec::with_capacity(graded.len() + 1);
+    let mut head = vec![
+        "Student".to_string(),
+        "ID".to_string(),
+        "Score".to_string(),
+        "Out of".to_string(),
+    ];
+    head.extend(
+        (0..exercise.items.len()).map(|k| format!("{}. {}", k + 1, exercise.item_title(k, model))),
+    );
+    head.push("Handed in".to_string());
+    head.push("Flags".to_string());
+    rows.push(head);
+    for g in graded {
+        let mut row = vec![
+            g.student.clone(),
+            g.id.clone(),
+            g.score.to_string(),
+            exercise.items.len().to_string(),
+        ];
+        row.extend(g.marks.iter().map(|m| mark_name(*m).to_string()));
+        row.push(g.time.clone());
+        row.push(g.flags.join("; "));
+        rows.push(row);
+    }
+    csv(&rows)
+}
+
+/// A mark's word in the gradebook.
+#[must_use]
+pub fn mark_name(m: Mark) -> &'static str {
+    match m {
+        Mark::Right => "right",
+        Mark::Wrong => "wrong",
+        Mark::Blank => "blank",
+        Mark::Revealed => "revealed",
+    }
+}
+
+/// Rows as CSV: a field with a comma, a quote or a line break is quoted,
+/// its quotes doubled; lines end in CRLF.
+#[must_use]
+pub fn csv(rows: &[Vec<String>]) -> String {
+    let field = |f: &String| {
+        if f.contains([',', '"', '\n', '\r']) {
+            format!("\"{}\"", f.replace('"', "\"\""))
+        } else {
+            f.clone()
+        }
+    };
+    rows.iter()
+        .map(|r| r.iter().map(field).collect::<Vec<_>>().join(",") + "\r\n")
+        .collect()
+}
+
+/// A roster's rows from CSV text: each line a name and an ID (a first line
+/// `name,id` is a heading, left out); quoted fields as [`csv`] writes them.
+pub fn read_roster(text: &str) -> Result<Vec<(String, String)>, String> {
+    let mut out = Vec::new();
+    for (k, line) in text.lines().enumerate() {
+        if line.trim().is_empty() {
+            continue;
+        }
+        let fields = split_csv_line(line).map_err(|e| format!("roster line {}: {e}", k + 1))?;
+        let [name, id] = fields.as_slice() else {
+            return Err(format!(
+                "roster line {}: {} fields; a roster line is name,id",
+                k + 1,
+                fields.len()
+            ));
+        };
+        let (name, id) = (name.trim().to_string(), id.trim().to_string());
+        if out.is_empty() && name.eq_ignore_ascii_case("name") && id.eq_ignore_ascii_case("id") {
+            continue;
+        }
+        if id.is_empty() {
+            return Err(format!("roster line {}: {name:?} has no ID", k + 1));
+        }
+        out.push((name, id));
+    }
+    Ok(out)
+}
+
+fn split_csv_line(line: &str) -> Result<Vec<String>, String> {
+    let mut fields = vec![String::new()];
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        let last = fields.last_mut().expect("one field at least");
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                chars.next();
+                last.push('"');
+            }
+            ('"', true) => quoted = false,
+            ('"', false) if last.trim().is_empty() => quoted = true,
+            (',', false) => fields.push(String::new()),
+            (c, _) => last.push(c),
+        }
+    }
+    if quoted {
+        return Err("a quote is not closed".to_string());
+    }
+    Ok(fields)
+}
