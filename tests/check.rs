@@ -1403,3 +1403,39 @@ fn a_roster_is_read_from_csv() {
         [("Li, Bo".to_string(), "s\"2".to_string())]
     );
 }
+
+/// "Right in m, not mm" only for a value right in m: the other unit's test uses
+/// that unit's own scale (it once took the mm floor, 1000 times too wide, and
+/// called 0.5 right for 0.5746).
+#[test]
+fn the_other_unit_hint_is_given_only_where_the_other_unit_fits() {
+    let arm = littlera();
+    let mut data = Data::new(&arm);
+    let s = JointState {
+        q: vec![0.1, 0.6, -0.9, 0.3, 0.2],
+        qd: vec![0.5, -0.4, 0.3, 0.2, -0.1],
+        qdd: vec![1.0, -1.0, 0.5, 0.2, 0.3],
+    };
+    let tau = dynamics::rnea(&arm, &mut data, &s.q, &s.qd, &s.qdd).to_vec();
+    let k = (0..5).max_by(|&a, &b| tau[a].abs().total_cmp(&tau[b].abs())).unwrap();
+    let options = CheckOptions {
+        units: Units::Millimetre,
+        state: Some(s),
+        ..CheckOptions::default()
+    };
+    let typed = |entry: String| {
+        let mut cells: Vec<String> = tau.iter().map(|x| format!("{:.9e}", x * 1e6)).collect();
+        cells[k] = entry;
+        Answer::Text(cells.join(", "))
+    };
+    // τ_k in N m, to four figures: right in m.
+    let r = check(&arm, &mut data, &Quantity::Tau, &typed(format!("{:.4}", tau[k])), &options).unwrap();
+    let e = &r.entries[k];
+    assert_eq!(e.status, Status::Wrong);
+    assert!(e.hint.as_deref().is_some_and(|h| h.starts_with("right in m, not mm")), "{:?}", e.hint);
+    // 0.87 of it: wrong in either unit, and no hint says otherwise.
+    let r = check(&arm, &mut data, &Quantity::Tau, &typed(format!("{:.4}", 0.87 * tau[k])), &options).unwrap();
+    let e = &r.entries[k];
+    assert_eq!(e.status, Status::Wrong);
+    assert!(!e.hint.as_deref().is_some_and(|h| h.starts_with("right in m")), "{:?}", e.hint);
+}

@@ -157,10 +157,13 @@ pub struct Suspect<'a> {
 
 /// The first known mistake the entry fits at every state. `close(typed, value)`
 /// is the entry's tolerance.
+/// `close` compares in the answer's units, `close_other` in the other length
+/// unit (for [`Hint::OtherUnit`]).
 pub fn find(
     s: &Suspect<'_>,
     contexts: &[Context<'_>],
     close: &dyn Fn(f64, f64) -> bool,
+    close_other: &dyn Fn(f64, f64) -> bool,
 ) -> Option<Hint> {
     let (r, c) = (s.row, s.col);
     let typed: Vec<f64> = contexts.iter().map(|x| s.formula.eval(&x.env)).collect();
@@ -203,7 +206,7 @@ pub fn find(
     }
     if contexts
         .iter()
-        .all(|x| close(s.formula.eval(&x.other_env), x.other_expected.get(r, c)))
+        .all(|x| close_other(s.formula.eval(&x.other_env), x.other_expected.get(r, c)))
     {
         return Some(Hint::OtherUnit(s.units.other()));
     }

@@ -374,6 +374,10 @@ fn check_entries(
         .values()
         .flatten()
         .fold(0.0f64, |m, x| m.max(x.expected.scale()));
+    let other_big = contexts
+        .values()
+        .flatten()
+        .fold(0.0f64, |m, x| m.max(x.other_expected.scale()));
 
     let mut entries = Vec::with_capacity(slots.len());
     for slot in slots {
@@ -395,6 +399,15 @@ fn check_entries(
         let rounding = 1e-10 * big + 1e-15;
         let close =
             |t: f64, e: f64| t == e || (t - e).abs() <= p.rtol * e.abs().max(floor) + rounding;
+        // The same test in the other length unit, with that unit's own floor and
+        // rounding: the primary unit's would be 1000 times too wide or narrow.
+        let other_scale = ctxs
+            .iter()
+            .fold(0.0f64, |m, x| m.max(x.other_expected.get(r, c).abs()));
+        let (other_floor, other_rounding) = (1e-3 * other_scale, 1e-10 * other_big + 1e-15);
+        let close_other = |t: f64, e: f64| {
+            t == e || (t - e).abs() <= p.rtol * e.abs().max(other_floor) + other_rounding
+        };
         let typed: Vec<f64> = ctxs.iter().map(|x| p.formula.eval(&x.env())).collect();
         let first_wrong = ctxs
             .iter()
@@ -450,7 +463,7 @@ fn check_entries(
                 text: &p.cell.text,
                 rotation: quantity.rotation_block(),
             };
-            hints::find(&suspect, &hctx, &close)
+            hints::find(&suspect, &hctx, &close, &close_other)
         };
         let x = &ctxs[k];
         let (e, t) = (x.expected.get(r, c), typed[k]);
