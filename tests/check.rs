@@ -5,6 +5,7 @@
 
 mod common;
 
+use littlera::check::efforts;
 use littlera::check::exercise::{
     Exercise, Outcome, Outcome::Open, Outcome::Revealed, Outcome::Right,
 };
@@ -1417,7 +1418,9 @@ fn the_other_unit_hint_is_given_only_where_the_other_unit_fits() {
         qdd: vec![1.0, -1.0, 0.5, 0.2, 0.3],
     };
     let tau = dynamics::rnea(&arm, &mut data, &s.q, &s.qd, &s.qdd).to_vec();
-    let k = (0..5).max_by(|&a, &b| tau[a].abs().total_cmp(&tau[b].abs())).unwrap();
+    let k = (0..5)
+        .max_by(|&a, &b| tau[a].abs().total_cmp(&tau[b].abs()))
+        .unwrap();
     let options = CheckOptions {
         units: Units::Millimetre,
         state: Some(s),
@@ -1428,14 +1431,195 @@ fn the_other_unit_hint_is_given_only_where_the_other_unit_fits() {
         cells[k] = entry;
         Answer::Text(cells.join(", "))
     };
-    // τ_k in N m, to four figures: right in m.
-    let r = check(&arm, &mut data, &Quantity::Tau, &typed(format!("{:.4}", tau[k])), &options).unwrap();
+    // τ_k in N m, to four figures: right in N m (which, for a torque, is what
+    // "right in m" meant).
+    let r = check(
+        &arm,
+        &mut data,
+        &Quantity::Tau,
+        &typed(format!("{:.4}", tau[k])),
+        &options,
+    )
+    .unwrap();
     let e = &r.entries[k];
     assert_eq!(e.status, Status::Wrong);
-    assert!(e.hint.as_deref().is_some_and(|h| h.starts_with("right in m, not mm")), "{:?}", e.hint);
+    assert!(
+        e.hint
+            .as_deref()
+            .is_some_and(|h| h == "right in N m, not kg mm²/s² (µN m) (option torque: \"N m\")"),
+        "{:?}",
+        e.hint
+    );
     // 0.87 of it: wrong in either unit, and no hint says otherwise.
-    let r = check(&arm, &mut data, &Quantity::Tau, &typed(format!("{:.4}", 0.87 * tau[k])), &options).unwrap();
+    let r = check(
+        &arm,
+        &mut data,
+        &Quantity::Tau,
+        &typed(format!("{:.4}", 0.87 * tau[k])),
+        &options,
+    )
+    .unwrap();
     let e = &r.entries[k];
     assert_eq!(e.status, Status::Wrong);
-    assert!(!e.hint.as_deref().is_some_and(|h| h.starts_with("right in m")), "{:?}", e.hint);
+    assert!(
+        !e.hint.as_deref().is_some_and(|h| h.starts_with("right in")),
+        "{:?}",
+        e.hint
+    );
+}
+
+/// Torques in N·m, N·mm or kg·cm and forces in N with lengths in mm, entry by
+/// entry; a unit typed after the number; a hint naming the unit an entry is
+/// right in.
+#[test]
+fn torques_and_forces_in_the_units_a_course_uses() {
+    let arm = littlera();
+    let mut data = Data::new(&arm);
+    let s = JointState {
+        q: vec![0.1, 0.6, -0.9, 0.3, 0.2],
+        qd: vec![0.5, -0.4, 0.3, 0.2, -0.1],
+        qdd: vec![1.0, -1.0, 0.5, 0.2, 0.3],
+    };
+    let tau = dynamics::rnea(&arm, &mut data, &s.q, &s.qd, &s.qdd).to_vec();
+    let at = |extra: serde_json::Value| {
+        let mut v = json!({ "units": "mm", "state": { "q": s.q, "qd": s.qd, "qdd": s.qdd } });
+        for (k, x) in extra.as_object().unwrap() {
+            v[k] = x.clone();
+        }
+        CheckOptions::read(&v, "options", &arm).unwrap()
+    };
+    let text = |scale: f64, unit: &str| {
+        Answer::Text(
+            tau.iter()
+                .map(|x| format!("{:.9e}{unit}", x * scale))
+                .collect::<Vec<_>>()
+                .join(", "),
+        )
+    };
+    let verdicts = |r: &Report| r.entries.iter().map(|e| e.status).collect::<Vec<_>>();
+    let all = |r: &Report| r.all_right;
+    // Each unit, entry by entry: the same torques, in N·m, N·mm, kg·cm, and kg mm²/s² (the default with mm).
+    let kgf_cm = 0.0980665;
+    for (option, scale) in [
+        ("N m", 1.0),
+        ("N·mm", 1e3),
+        ("kg cm", 1.0 / kgf_cm),
+        ("consistent", 1e6),
+    ] {
+        let options = at(json!({ "torque": option }));
+        let r = check(&arm, &mut data, &Quantity::Tau, &text(scale, ""), &options).unwrap();
+        assert!(all(&r), "{option}: {:?}", verdicts(&r));
+        assert_eq!(
+            options.to_json()["torque"].as_str().unwrap_or("consistent"),
+            efforts::TorqueUnit::from_name(option).unwrap().name()
+        );
+    }
+    // A unit typed after each number wins over the option's: kg·cm typed, N·m asked.
+    let options = at(json!({ "torque": "N m" }));
+    let r = check(
+        &arm,
+        &mut data,
+        &Quantity::Tau,
+        &text(1.0 / kgf_cm, " kg cm"),
+        &options,
+    )
+    .unwrap();
+    assert!(all(&r), "{:?}", r.entries);
+    let r = check(
+        &arm,
+        &mut data,
+        &Quantity::Tau,
+        &text(1e3, " N·mm"),
+        &at(json!({})),
+    )
+    .unwrap();
+    assert!(
+        all(&r),
+        "typed N·mm, read against the default kg mm²/s²: {:?}",
+        r.entries
+    );
+    // N·m values where kg·cm is asked: wrong, and the hint names both units.
+    let r = check(
+        &arm,
+        &mut data,
+        &Quantity::Tau,
+        &text(1.0, ""),
+        &at(json!({ "torque": "kg cm" })),
+    )
+    .unwrap();
+    assert!(r.entries.iter().all(|e| e.status == Status::Wrong));
+    assert_eq!(
+        r.entries[1].hint.as_deref(),
+        Some("right in N m, not kg cm (option torque: \"N m\")")
+    );
+    // The N·m values against the default with mm: the hint says so too.
+    let r = check(
+        &arm,
+        &mut data,
+        &Quantity::Tau,
+        &text(1.0, ""),
+        &at(json!({})),
+    )
+    .unwrap();
+    assert_eq!(
+        r.entries[1].hint.as_deref(),
+        Some("right in N m, not kg mm²/s² (µN m) (option torque: \"N m\")")
+    );
+    // A force: ⁴f₄ in N with lengths in mm, by the option or typed.
+    let f4 = Quantity::Rne(RneItem::Named {
+        quantity: "f".into(),
+        link: 4,
+    });
+    let b = dynamics::rnea_breakdown(&arm, &mut data, &s.q, &s.qd, &s.qdd, Wrench::default());
+    let f = b
+        .steps
+        .iter()
+        .find(|st| st.link == 4 && st.quantity.name() == "f")
+        .unwrap()
+        .value_slice()
+        .to_vec();
+    let in_n = |unit: &str| {
+        Answer::Text(
+            f.iter()
+                .map(|x| format!("{x:.9e}{unit}"))
+                .collect::<Vec<_>>()
+                .join(", "),
+        )
+    };
+    assert!(all(&check(
+        &arm,
+        &mut data,
+        &f4,
+        &in_n(""),
+        &at(json!({ "force": "N" }))
+    )
+    .unwrap()));
+    assert!(all(&check(
+        &arm,
+        &mut data,
+        &f4,
+        &in_n(" N"),
+        &at(json!({}))
+    )
+    .unwrap()));
+    let r = check(&arm, &mut data, &f4, &in_n(""), &at(json!({}))).unwrap();
+    assert_eq!(
+        r.entries[0].hint.as_deref(),
+        Some("right in N, not kg mm/s² (mN) (option force: \"N\")"),
+        "{:?}",
+        r.entries[0]
+    );
+    // A torque's unit on a force cannot be read, and says why.
+    let r = check(&arm, &mut data, &f4, &in_n(" N m"), &at(json!({}))).unwrap();
+    assert_eq!(r.entries[0].status, Status::Unparsed);
+    assert_eq!(
+        r.entries[0].message,
+        "the unit N m is a torque's, but this entry is a force"
+    );
+    // An unknown unit names its place.
+    let e = CheckOptions::read(&json!({ "torque": "ft lb" }), "options", &arm).unwrap_err();
+    assert!(
+        e.starts_with("options.torque: unknown unit \"ft lb\""),
+        "{e}"
+    );
 }

@@ -16,7 +16,7 @@
 //! { "handIn": 1, "exercise": "v1.eyJ...", "student": "Ana Li", "id": "s1234",
 //!   "time": "2026-12-25T10:00:00Z", "code": "57G9-N6BE-A2",
 //!   "items": [ { "answer": "c1, -s1, 0, 0; ...", "units": "mm", "theta": "joint",
-//!                "symbols": "", "outcome": "right" }, ... ] }
+//!                "torque": "N m", "force": "N", "outcome": "right" }, ... ] }
 //! ```
 
 use serde::Serialize;
@@ -37,7 +37,7 @@ pub const FORMAT: u64 = 1;
 pub struct Answered {
     /// The answer as typed ("" if none).
     pub answer: String,
-    /// How it is read: `{ units, theta, symbols }` as the student chose them
+    /// How it is read: `{ units, theta, symbols, torque, force }` as the student chose them
     /// (the exercise's own where absent).
     pub options: Value,
     /// Right, open or revealed, as the student's page had it.
@@ -128,7 +128,9 @@ impl HandIn {
     }
 }
 
-/// The items of a hand-in: `[{ answer, units?, theta?, symbols?, outcome? }]`.
+/// The items of a hand-in: `[{ answer, units?, theta?, symbols?, torque?,
+/// force?, outcome? }]`, the options as `arm.check` takes them (`symbols` an
+/// object).
 pub fn read_items(v: &Value, place: &str) -> Result<Vec<Answered>, String> {
     let Value::Array(list) = v else {
         return Err(format!(
@@ -142,10 +144,12 @@ pub fn read_items(v: &Value, place: &str) -> Result<Vec<Answered>, String> {
         let i = Object::read(
             item,
             &at,
-            &["answer", "units", "theta", "symbols", "outcome"],
+            &[
+                "answer", "units", "theta", "symbols", "torque", "force", "outcome",
+            ],
         )?;
         let mut options = Map::new();
-        for key in ["units", "theta", "symbols"] {
+        for key in ["units", "theta", "symbols", "torque", "force"] {
             match i.get(key) {
                 None | Some(Value::Null) => {}
                 Some(Value::String(s)) if s.is_empty() => {}

@@ -48,6 +48,16 @@ pub enum Hint {
     OtherReading(Reading),
     /// Right in the other length unit.
     OtherUnit(Units),
+    /// A force or torque right in another unit than the one asked
+    /// ([`super::efforts`]): its label, the asked one's, the option to give.
+    OtherEffortUnit {
+        /// The unit it is right in.
+        right: &'static str,
+        /// The unit asked.
+        asked: &'static str,
+        /// The option that reads it so (`torque: "N m"`).
+        option: String,
+    },
     /// Right with the arm's numbers, but the named constants do not fit.
     NotSymbolic(Vec<String>),
     /// The negative of the right value.
@@ -96,6 +106,9 @@ impl Hint {
                 u.other().name(),
                 u.name()
             ),
+            Hint::OtherEffortUnit { right, asked, option } => {
+                format!("right in {right}, not {asked} (option {option})")
+            }
             Hint::NotSymbolic(names) => format!(
                 "right with this arm's numbers, but not as a formula: when {} change it differs; is a constant in the wrong place?",
                 names.join(", ")

@@ -35,6 +35,7 @@
 //! JavaScript API); [`exercise`] describes exercises an instructor sends as a link.
 
 pub mod answer;
+pub mod efforts;
 pub mod eval;
 pub mod exercise;
 pub mod fields;
@@ -59,6 +60,7 @@ pub use report::{At, Entry, Position, Report, Status};
 pub use states::{JointState, Units};
 
 use answer::Cell;
+use efforts::{ForceUnit, Kind, TorqueUnit};
 use eval::{Env, Formula, Param};
 use fields::Object;
 use hints::{Context, Hint, Suspect};
@@ -93,6 +95,11 @@ pub struct CheckOptions {
     /// Leave the kit's values out of the report (verdicts, hints and states
     /// stay): an exercise's check, where the value at its state is the answer.
     pub withhold: bool,
+    /// The unit of torques (N·m, N·mm, kg·cm), apart from the lengths'
+    /// ([`efforts`]).
+    pub torque: TorqueUnit,
+    /// The unit of forces (N), apart from the lengths'.
+    pub force: ForceUnit,
 }
 
 impl Default for CheckOptions {
@@ -106,6 +113,8 @@ impl Default for CheckOptions {
             seed: 1,
             tolerance: None,
             withhold: false,
+            torque: TorqueUnit::Consistent,
+            force: ForceUnit::Consistent,
         }
     }
 }
@@ -130,6 +139,8 @@ impl CheckOptions {
             "seed",
             "tolerance",
             "withhold",
+            "torque",
+            "force",
         ];
         let o = Object::read(v, place, &known)?;
         out.units = match o.text("units")? {
@@ -196,6 +207,22 @@ impl CheckOptions {
             }
             out.tolerance = Some(t);
         }
+        if let Some(u) = o.text("torque")? {
+            out.torque = TorqueUnit::from_name(u).ok_or_else(|| {
+                format!(
+                    "{}: unknown unit {u:?} (expected \"N m\", \"N mm\", \"kg cm\" or \"consistent\")",
+                    o.place("torque")
+                )
+            })?;
+        }
+        if let Some(u) = o.text("force")? {
+            out.force = ForceUnit::from_name(u).ok_or_else(|| {
+                format!(
+                    "{}: unknown unit {u:?} (expected \"N\" or \"consistent\")",
+                    o.place("force")
+                )
+            })?;
+        }
         if let Some(w) = o.get("withhold") {
             out.withhold = w.as_bool().ok_or_else(|| {
                 format!(
@@ -240,6 +267,12 @@ impl CheckOptions {
         }
         if self.withhold {
             v["withhold"] = json!(true);
+        }
+        if self.torque != TorqueUnit::Consistent {
+            v["torque"] = json!(self.torque.name());
+        }
+        if self.force != ForceUnit::Consistent {
+            v["force"] = json!(self.force.name());
         }
         v
     }
@@ -333,6 +366,8 @@ fn check_entries(
         reading: options.theta.other(),
         ..vocab
     };
+    // Each entry a force, a torque or neither, for the units chosen for them.
+    let kinds = efforts::kinds(quantity, model, data);
     let mut slots: Vec<Slot<'_>> = Vec::new();
     for r in 0..layout.rows {
         for c in 0..cols {
@@ -341,6 +376,7 @@ fn check_entries(
                 r,
                 c,
                 cell,
+                kinds.get(r * cols + c).copied().unwrap_or(Kind::Other),
                 source,
                 &vocab,
                 &other_vocab,
@@ -365,7 +401,18 @@ fn check_entries(
         .map(|params| {
             let ctxs = samples
                 .iter()
-                .map(|s| Ctx::new(model, data, quantity, params, s, options.units, layout.rows))
+                .map(|s| {
+                    Ctx::new(
+                        model,
+                        data,
+                        quantity,
+                        params,
+                        s,
+                        options,
+                        &kinds,
+                        layout.rows,
+                    )
+                })
                 .collect();
             (params.clone(), ctxs)
         })
@@ -433,14 +480,39 @@ fn check_entries(
             .iter()
             .zip(&typed)
             .all(|(x, t)| !x.exact_for(&p.params) || close(*t, x.expected.get(r, c)));
-        let hint = if exact_right && !p.params.is_empty() {
+        // Right in another force or torque unit (kg cm for N m, say).
+        let kind = kinds.get(r * cols + c).copied().unwrap_or(Kind::Other);
+        let effort = efforts::right_in(
+            kind,
+            options.units,
+            options.torque,
+            options.force,
+            |ratio| {
+                ctxs.iter()
+                    .zip(&typed)
+                    .all(|(x, t)| close(*t / ratio, x.expected.get(r, c)))
+            },
+        );
+        let hint = if let Some((right, asked, option)) = effort {
+            Some(Hint::OtherEffortUnit {
+                right,
+                asked,
+                option,
+            })
+        } else if exact_right && !p.params.is_empty() {
             Some(Hint::NotSymbolic(
                 p.params.iter().map(|q| q.name(model)).collect(),
             ))
         } else {
             let variants: Vec<Vec<(hints::Variant, Matrix)>> = ctxs
                 .iter()
-                .map(|x| hints::variants(quantity, &x.arm, data, &x.joints))
+                .map(|x| {
+                    let mut v = hints::variants(quantity, &x.arm, data, &x.joints);
+                    for (_, m) in &mut v {
+                        efforts::convert(m, &kinds, options.units, options.torque, options.force);
+                    }
+                    v
+                })
                 .collect();
             let hctx: Vec<Context<'_>> = ctxs
                 .iter()
@@ -521,6 +593,7 @@ fn prepare<'g>(
     r: usize,
     c: usize,
     cell: Option<&'g Cell>,
+    kind: Kind,
     source: &str,
     vocab: &Vocabulary<'_>,
     other_vocab: &Vocabulary<'_>,
@@ -560,7 +633,19 @@ fn prepare<'g>(
         Some(s) => Position::of(source, s + span.start, s + span.end, false),
         None => Position::of(&cell.text, span.start, span.end, true),
     };
-    let tree = match grammar::parse(&cell.text) {
+    // A unit typed after the number (`0.5685 N m`): read apart, the value converted.
+    let (body, ratio) = match efforts::typed_unit(
+        &cell.text,
+        kind,
+        options.units,
+        options.torque,
+        options.force,
+    ) {
+        Ok(Some((len, ratio))) => (&cell.text[..len], ratio),
+        Ok(None) => (cell.text.as_str(), 1.0),
+        Err(message) => return unparsed(&cell.text, message, None, None),
+    };
+    let tree = match grammar::parse(body) {
         Ok(t) => t,
         Err(e) => {
             let k = cell.text[..e.offset.min(cell.text.len())].chars().count() + 1;
@@ -584,8 +669,19 @@ fn prepare<'g>(
             );
         }
     };
+    let scaled = |f: Formula| {
+        if ratio == 1.0 {
+            f
+        } else {
+            Formula::Binary(
+                grammar::Op::Mul,
+                Box::new(f),
+                Box::new(Formula::Number(ratio)),
+            )
+        }
+    };
     let formula = match vocab.resolve(&tree) {
-        Ok(f) => f,
+        Ok(f) => scaled(f),
         Err(e) => {
             let k = cell.text[..e.span.start].chars().count() + 1;
             return unparsed(
@@ -596,7 +692,11 @@ fn prepare<'g>(
             );
         }
     };
-    let other = other_vocab.resolve(&tree).ok().filter(|f| *f != formula);
+    let other = other_vocab
+        .resolve(&tree)
+        .ok()
+        .map(scaled)
+        .filter(|f| *f != formula);
     let params = formula.varying_params();
     let decimal = has_decimal(&cell.text);
     let rtol = options
@@ -639,15 +739,20 @@ impl Ctx {
         quantity: &Quantity,
         params: &[Param],
         sample: &Sample,
-        units: Units,
+        options: &CheckOptions,
+        kinds: &[Kind],
         rows: usize,
     ) -> Ctx {
+        let units = options.units;
         let (arm, moved) = states::arm(model, params, sample, units);
         let (other_arm, _) = states::arm(model, params, sample, units.other());
         let joints = sample.joints.in_units(model, units);
         let other_joints = sample.joints.in_units(model, units.other());
         let mut expected = quantity.expected(&arm, data, &joints);
         let mut other_expected = quantity.expected(&other_arm, data, &other_joints);
+        let (torque, force) = (options.torque, options.force);
+        efforts::convert(&mut expected, kinds, units, torque, force);
+        efforts::convert(&mut other_expected, kinds, units.other(), torque, force);
         // A transform typed without its last row: 3 rows checked.
         expected.rows = expected.rows.min(rows.max(1));
         other_expected.rows = other_expected.rows.min(rows.max(1));

@@ -95,6 +95,21 @@ for (const backend of BACKENDS) {
       assert.deepEqual(await flagged(dyn), [[1, 1, "wrong"], [2, 1, "wrong"]]);
       assert.match(await dyn.locator('li[data-row="1"] [data-part="hint"]').textContent(), /6\.46/);
 
+      // τ as the Dynamics panel shows it (N·m), pasted with lengths in mm: right (torques in N·m, the box's
+      // default); asked in kg·cm instead, wrong with a hint naming both units; typed with its unit, right again.
+      await dyn.locator('select[data-action="check-what"]').selectOption("tau");
+      await dyn.locator('[data-option="at-state"]').check();
+      await dyn.locator('[data-option="units"]').selectOption("mm");
+      const tauShown = await page.evaluate(() => JSON.parse(document.querySelector('#dyn-body [data-part="tau"] [data-si]').dataset.si));
+      await dyn.locator('[data-part="answer"]').fill(tauShown.map((x) => x.toPrecision(10)).join(", "));
+      assert.equal(await verdictAfter(dyn, () => dyn.locator('button[data-action="check"]').click()), "true", "τ in N·m with lengths in mm");
+      await dyn.locator('[data-option="efforts"]').selectOption("kg cm");
+      assert.equal(await verdictAfter(dyn, () => dyn.locator('button[data-action="check"]').click()), "false");
+      assert.match(await dyn.locator('li[data-row="2"] [data-part="hint"]').textContent(), /right in N m, not kg cm/);
+      await dyn.locator('[data-part="answer"]').fill(tauShown.map((x) => `${x.toPrecision(10)} N m`).join(", "));
+      assert.equal(await verdictAfter(dyn, () => dyn.locator('button[data-action="check"]').click()), "true", "τ typed with N m, asked in kg·cm");
+      await dyn.locator('[data-option="at-state"]').uncheck();
+
       await assertNoHorizontalOverflow(page, "the page with its check boxes open");
       await assertAxeClean(page, `the page with its check boxes (${backend})`);
       assert.deepEqual(errors, []);

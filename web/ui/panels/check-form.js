@@ -25,19 +25,37 @@ export const DOCUMENT_SYMBOLS = String.raw`\omega_i = qd_i; \psi_i = qdd_i`;
  * student's own symbols, and the Check button (plus `buttons`, HTML). `id`
  * makes the labels' ids unique in the page; `units` is the default unit.
  */
-export function answerForm(t, { id, units = "mm", label, buttons = "", theta = "joint", symbols = "" }) {
+export function answerForm(t, { id, units = "mm", label, buttons = "", theta = "joint", symbols = "", efforts = "N m" }) {
   const opt = (value, text, chosen) => `<option value="${value}"${value === chosen ? " selected" : ""}>${esc(text)}</option>`;
+  const effortOptions = EFFORTS.map((e) => opt(e, t(`check.efforts.${e || "consistent"}`), efforts)).join("");
   return `<label class="answer-label" for="${id}-text">${esc(label)}</label>
     <textarea id="${id}-text" data-part="answer" rows="4" spellcheck="false" autocomplete="off"
       placeholder="${esc(t("check.placeholder"))}"></textarea>
     <div class="row check-options">
       <label><span>${esc(t("check.units"))}</span> <select data-option="units">${opt("mm", "mm", units)}${opt("m", "m", units)}</select></label>
       <label><span>${esc(t("check.theta"))}</span> <select data-option="theta">${opt("joint", t("check.thetaJoint"), theta)}${opt("dh", t("check.thetaDh"), theta)}</select></label>
+      <label><span>${esc(t("check.efforts"))}</span> <select data-option="efforts">${effortOptions}</select></label>
       <label class="symbols"><span>${esc(t("check.symbols"))}</span> <input type="text" data-option="symbols" size="22" value="${esc(symbols)}"
         placeholder="\\omega_i = qd_i; \\psi_i = qdd_i" spellcheck="false"></label>
     </div>
     <div class="row"><button type="button" data-action="check">${esc(t("check.check"))}</button>${buttons}</div>
     <div class="check-report" data-part="report" aria-live="polite"></div>`;
+}
+
+/**
+ * The force and torque units a form offers (src/check/efforts.rs): the
+ * torque's, forces then in N; "" keeps both consistent with the lengths.
+ */
+export const EFFORTS = ["N m", "N mm", "kg cm", ""];
+
+/** The options `torque` and `force` of a form's choice (none for "": consistent with the lengths). */
+export function effortOptions(choice) {
+  return choice ? { torque: choice, force: "N" } : {};
+}
+
+/** The form's choice for options that say `torque` (an exercise's): "" where they say none. */
+export function effortsOf(options) {
+  return options?.torque && options.torque !== "consistent" ? options.torque : "";
 }
 
 /**
@@ -61,7 +79,7 @@ export function parseSymbols(text) {
 /** The form's answer and options (units, theta, symbols) as arm.check reads them. */
 export function readForm(box) {
   const value = (name) => box.querySelector(`[data-option="${name}"]`)?.value;
-  const options = { units: value("units") || "mm", theta: value("theta") || "joint" };
+  const options = { units: value("units") || "mm", theta: value("theta") || "joint", ...effortOptions(value("efforts") ?? "") };
   const symbols = parseSymbols(value("symbols"));
   if (symbols) options.symbols = symbols;
   return { text: box.querySelector('[data-part="answer"]').value, options };
@@ -71,7 +89,7 @@ export function readForm(box) {
 export function fillForm(box, saved) {
   if (!saved) return;
   box.querySelector('[data-part="answer"]').value = saved.text ?? "";
-  for (const name of ["units", "theta", "symbols"]) {
+  for (const name of ["units", "theta", "symbols", "efforts"]) {
     const el = box.querySelector(`[data-option="${name}"]`);
     if (el && saved[name] !== undefined) el.value = saved[name];
   }
@@ -80,7 +98,7 @@ export function fillForm(box, saved) {
 /** What the form holds now, to be kept across a rebuild of the panel. */
 export function saveForm(box) {
   const value = (name) => box.querySelector(`[data-option="${name}"]`)?.value;
-  return { text: box.querySelector('[data-part="answer"]').value, units: value("units"), theta: value("theta"), symbols: value("symbols") };
+  return { text: box.querySelector('[data-part="answer"]').value, units: value("units"), theta: value("theta"), symbols: value("symbols"), efforts: value("efforts") };
 }
 
 const MARK = { right: "✓", wrong: "✗", unparsed: "?" };

@@ -22,7 +22,7 @@
 import { heading } from "./index.js";
 import { esc, fmt, jointUnit, sig } from "../format.js";
 import { loadExtra } from "../extra.js";
-import { answerForm, errorHtml, fillForm, readForm, reportHtml, saveForm } from "./check-form.js";
+import { EFFORTS, answerForm, effortOptions, effortsOf, errorHtml, fillForm, parseSymbols, readForm, reportHtml, saveForm } from "./check-form.js";
 import { decodeExercise, hiddenOf, isSymbolic, itemTitle, maskAnswers, quantityTitle } from "./exercise-items.js";
 import { stepGroup } from "./rne.js";
 import { classAction, classHtml, download, readHandInFiles } from "./exercise-class.js";
@@ -202,12 +202,13 @@ function buildStudent(root, ctx) {
   const steps = ctx.results.rne().steps;
   const units = local.desc.options?.units ?? "m";
   const theta = local.desc.options?.theta ?? "joint";
+  const efforts = effortsOf(local.desc.options);
   // The exercise's own symbols, shown (and sent back unchanged) in each item's form.
   const symbols = Object.entries(local.desc.options?.symbols ?? {}).map(([k, v]) => `${k} = ${v}`).join("; ");
   const items = local.desc.items.map((item, k) => `<li class="exercise-item" data-item="${k}">
       ${heading(options.level ? options.level + 1 : 0, `<span data-part="item-title">${esc(itemTitle(item, t, steps, local.desc))}</span>
         <span class="item-status" data-part="item-status"></span>`, { html: true, cls: "item-title" })}
-      ${answerForm(t, { id: `${local.id}-${k}`, units, theta, symbols, label: t("exercise.yourAnswer"),
+      ${answerForm(t, { id: `${local.id}-${k}`, units, theta, symbols, efforts, label: t("exercise.yourAnswer"),
         buttons: ` <button type="button" data-action="reveal" data-item="${k}">${esc(t("exercise.reveal"))}</button>` })}
       <div data-part="revealed"></div>
     </li>`).join("");
@@ -314,12 +315,24 @@ async function applyVariant(ctx) {
   ctx.set({ student: local.studentId || null, q: s.q, qd: s.qd, qdd: s.qdd }, "exercise");
 }
 
+/** The form's symbols as the checker takes them, or none (none typed, or not readable: the checks said so). */
+function symbolsOf(text) {
+  try {
+    const symbols = parseSymbols(text);
+    return symbols ? { symbols } : {};
+  } catch {
+    return {};
+  }
+}
+
 /** The student's hand-in: every answer as typed (checked or not), each item's outcome, their name and ID, the time. */
 function handIn(root, ctx, ex) {
   const local = progress(ctx);
   local.student = root.querySelector('[data-part="student"]')?.value ?? "";
   const items = local.items.map((i) => ({
-    answer: i.form?.text ?? "", units: i.form?.units ?? "", theta: i.form?.theta ?? "", symbols: i.form?.symbols ?? "", outcome: i.status,
+    answer: i.form?.text ?? "", units: i.form?.units ?? "", theta: i.form?.theta ?? "",
+    ...symbolsOf(i.form?.symbols),
+    ...(i.form ? effortOptions(i.form.efforts ?? "") : {}), outcome: i.status,
   }));
   return ex.handIn(local.student, local.studentId ?? "", new Date().toISOString(), items);
 }
@@ -359,9 +372,10 @@ function revealedHtml(ctx, item, robot, ex) {
   const state = { q: s.q, qd: s.qd ?? ctx.state.qd, qdd: s.qdd ?? ctx.state.qdd };
   const units = ctx.local.desc.options?.units ?? "m";
   // The checker's own expected values: an answer of zeros, checked at that one state.
-  const probe = robot.check(item.quantity, "0", { state, units });
+  const efforts = effortOptions(effortsOf(ctx.local.desc.options));
+  const probe = robot.check(item.quantity, "0", { state, units, ...efforts });
   const answer = Array.from({ length: probe.rows }, () => Array(probe.cols).fill(0));
-  const report = robot.check(item.quantity, answer, { state, units, tolerance: 1e-9 });
+  const report = robot.check(item.quantity, answer, { state, units, ...efforts, tolerance: 1e-9 });
   const rows = [];
   for (let r = 1; r <= report.rows; r++) {
     const cells = [];
@@ -373,7 +387,8 @@ function revealedHtml(ctx, item, robot, ex) {
     rows.push(`<tr>${cells.join("")}</tr>`);
   }
   const q = state.q.map((x, i) => fmt(jointUnit(ctx.u, ctx.model.joints[i].type).show(x), ctx.u.si ? 4 : 1)).join(", ");
-  return `<p class="hint">${esc(t("exercise.revealedAt", { q: `${q}${ctx.u.si ? "" : "°"}`, units }))}</p>
+  const torques = t(`check.efforts.${effortsOf(ctx.local.desc.options) || "consistent"}`);
+  return `<p class="hint">${esc(t("exercise.revealedAt", { q: `${q}${ctx.u.si ? "" : "°"}`, units, torques }))}</p>
     <div class="scroll"><table class="grid revealed" data-part="revealed-value"><tbody>${rows.join("")}</tbody></table></div>`;
 }
 
@@ -460,6 +475,7 @@ function buildCompose(root, ctx) {
       <label><input type="checkbox" data-part="compose-state" checked> ${esc(t("exercise.withState"))}</label>
       <label><span>${esc(t("exercise.vary"))}</span> <input type="text" inputmode="decimal" data-part="compose-vary" size="4" value="0"> °</label>
       <label><span>${esc(t("check.units"))}</span> <select data-part="compose-units">${opts(["mm", "m"], ctx.u.si ? "m" : "mm")}</select></label>
+      <label><span>${esc(t("check.efforts"))}</span> <select data-part="compose-efforts">${opts(EFFORTS, "N m", (e) => t(`check.efforts.${e || "consistent"}`))}</select></label>
       <label><span>${esc(t("check.theta"))}</span> <select data-part="compose-theta">${opts(["joint", "dh"], "joint", (x) => t(x === "joint" ? "check.thetaJoint" : "check.thetaDh"))}</select></label>
     </div>
     <fieldset class="compose-item"><legend>${esc(t("exercise.newItem"))}</legend>
@@ -562,7 +578,10 @@ function description(root, ctx) {
   const arm = state.model === "custom" ? JSON.parse(ctx.robot.toJson()) : state.model;
   const desc = {
     title, arm,
-    options: { units: root.querySelector('[data-part="compose-units"]').value, theta: root.querySelector('[data-part="compose-theta"]').value },
+    options: {
+      units: root.querySelector('[data-part="compose-units"]').value, theta: root.querySelector('[data-part="compose-theta"]').value,
+      ...effortOptions(root.querySelector('[data-part="compose-efforts"]').value),
+    },
     items: local.draft.items.map((i) => ({ ...i, symbolic: withState ? i.symbolic : i.quantity.kind !== "ik" })),
   };
   if (withState) desc.state = { q: state.q, qd: state.qd, qdd: state.qdd };
