@@ -234,6 +234,12 @@ async function main() {
   }
   let copyKey = null; // what the copy status says, kept for a change of language
   const showCopyStatus = () => { $("#copy-status").textContent = copyKey ? t(copyKey) : ""; };
+  $("#exercise-jump").addEventListener("click", () => {
+    const panel = $("#panel-exercise");
+    panel.open = true;
+    panel.scrollIntoView({ block: "start" });
+    panel.querySelector("summary").focus({ preventScroll: true });
+  });
   $("#copy-link").addEventListener("click", async () => {
     await writeHash();
     try {
@@ -380,6 +386,9 @@ async function main() {
     const n = model.joints.length;
     for (const name of TOGGLES) $(`#toggle-${name}`).checked = state.view.includes(name);
     if (state.exercise && state.exercise !== exerciseShown) $("#panel-exercise").open = true;
+    // Above the view, so a student on a phone finds the exercise (the panels are below it there).
+    // A button, not a link to #panel-exercise: the address's hash is the page's state.
+    $("#exercise-banner").hidden = !state.exercise;
     exerciseShown = state.exercise;
     $("#units-si").checked = state.units === "si";
     $("#theme").value = state.theme;

@@ -123,6 +123,9 @@ for (const backend of BACKENDS) {
       const compose = teacher.locator("#exercise-body");
       await teacher.locator("#panel-exercise > summary").click();
       await compose.locator('[data-part="compose-title"]').fill("The wrist, and the forces at joint 4");
+      // The state editor starts with the joints' q and no rates; the instructor takes the page's.
+      assert.equal(await compose.locator('[data-state="qd"]').inputValue(), "0, 0, 0, 0, 0", "no rates the instructor did not set");
+      await compose.locator('[data-action="state-from-page"]').click();
       await compose.locator('[data-part="compose-units"]').selectOption("m");
       // Item 1: ³₄T symbolically.
       await compose.locator('[data-action="compose-kind"]').selectOption("link-transform");
@@ -160,6 +163,10 @@ for (const backend of BACKENDS) {
       assert.deepEqual(state.hidden.filter((h) => h.startsWith("f:")).sort(), ["f:3", "f:4"], "⁴f₄, and ³f₃ which takes it as a term");
       assert.equal(state.hidden.filter((h) => h.startsWith("tau:")).length, 5, "every τ vector hidden");
       assert.equal(await page.locator("#panel-exercise").getAttribute("open"), "", "the exercise opens first");
+      // The banner above the view jumps to the items and keeps the exercise (the address's hash is the state).
+      await page.locator("#exercise-jump").click();
+      assert.ok(await page.evaluate(() => document.querySelector("#panel-exercise").getBoundingClientRect().top < 50), "scrolled to the exercise");
+      assert.equal(await page.evaluate(() => window.littlera.state.exercise), state.exercise);
       const items = page.locator("#exercise-body li.exercise-item");
       assert.equal(await items.count(), 3);
       const item = (k) => items.nth(k);
@@ -267,6 +274,7 @@ for (const backend of BACKENDS) {
         `${server.url}index.html#v=2&model=littlera&q=20,60,-40,30,45&qd=30,-20,40,15,-25&qdd=60,40,-50,30,20&step=7`);
       await teacher.locator("#panel-exercise > summary").click();
       const compose = teacher.locator("#exercise-body");
+      await compose.locator('[data-action="state-from-page"]').click();
       // Every kind, each part of a chain, and every Newton-Euler quantity, in two exercises (16 items at most each).
       const structural = [
         { kind: "link-transform", joint: "2" },
@@ -359,6 +367,7 @@ for (const backend of BACKENDS) {
       await teacher.locator("#panel-exercise > summary").click();
       const compose = teacher.locator("#exercise-body");
       await compose.locator('[data-part="compose-title"]').fill("Torques, each their own");
+      await compose.locator('[data-action="state-from-page"]').click();
       await compose.locator('[data-part="compose-units"]').selectOption("m");
       await compose.locator('[data-action="compose-kind"]').selectOption("tau");
       await compose.locator('[data-param="symbolic"]').uncheck();

@@ -166,9 +166,17 @@ export function hiddenOf(desc, open, rneSteps, joints) {
       // The frames' origins and the Jacobian's columns (z axes, Craig (5.110)) hold the chain's parts.
       keys.add("fk");
       keys.add("jacobian");
-    } else if (q.kind === "jacobian") keys.add("jacobian");
-    else if (q.kind === "gravity") keys.add("gravity");
-    else if (q.kind === "mass-matrix") keys.add("mass");
+    } else if (q.kind === "jacobian") {
+      keys.add("jacobian");
+      // With q̇ set to a unit vector, the last link's ω and v are a column (in frame n).
+      asked("omega", n);
+      asked("v", n);
+    } else if (q.kind === "gravity" || q.kind === "mass-matrix") {
+      keys.add(q.kind === "gravity" ? "gravity" : "mass");
+      // τ at rest is g(q), and τ with q̈ a unit vector less g(q) a column of M(q) (Craig (6.59)):
+      // the torques stay hidden, whatever the rates are set to.
+      for (let i = 1; i <= n; i++) asked("tau", i);
+    }
     else if (q.kind === "ik") keys.add("ik");
     else if (q.kind === "tau") {
       for (let i = 1; i <= n; i++) asked("tau", i);

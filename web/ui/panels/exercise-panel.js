@@ -20,7 +20,7 @@
 // the next day, finds it as it was; nothing of it leaves the browser.
 
 import { heading } from "./index.js";
-import { esc, fmt, jointUnit, sig } from "../format.js";
+import { esc, fieldText, fmt, jointUnit, sig } from "../format.js";
 import { loadExtra } from "../extra.js";
 import { EFFORTS, answerForm, effortOptions, effortsOf, errorHtml, fillForm, parseSymbols, readForm, reportHtml, saveForm } from "./check-form.js";
 import { decodeExercise, hiddenOf, isSymbolic, itemTitle, maskAnswers, quantityTitle } from "./exercise-items.js";
@@ -203,6 +203,8 @@ function buildStudent(root, ctx) {
   const units = local.desc.options?.units ?? "m";
   const theta = local.desc.options?.theta ?? "joint";
   const efforts = effortsOf(local.desc.options);
+  // The student's ID: beside the state where it draws their variant, else with their name for the hand-in.
+  const idField = `<label><span>${esc(t("exercise.studentId"))}</span> <input type="text" data-part="student-id" size="10" autocomplete="off" spellcheck="false"></label>`;
   // The exercise's own symbols, shown (and sent back unchanged) in each item's form.
   const symbols = Object.entries(local.desc.options?.symbols ?? {}).map(([k, v]) => `${k} = ${v}`).join("; ");
   const items = local.desc.items.map((item, k) => `<li class="exercise-item" data-item="${k}">
@@ -215,11 +217,12 @@ function buildStudent(root, ctx) {
   root.innerHTML = `${heading(options.level || 0, esc(local.desc.title || t("exercise.untitled")), { html: true, cls: "exercise-title" })}
     <p class="hint">${esc(t("exercise.studentIntro", { n: local.desc.items.length }))}</p>
     <p class="readout" data-part="exercise-state"></p>
+    ${local.desc.variants ? `<div class="row">${idField}</div>` : ""}
     <p class="readout" data-part="progress" aria-live="polite"></p>
     <ol class="exercise-items">${items}</ol>
     <div class="exercise-summary">
       <div class="row"><label><span>${esc(t("exercise.name"))}</span> <input type="text" data-part="student" size="20" autocomplete="name"></label>
-        <label><span>${esc(t("exercise.studentId"))}</span> <input type="text" data-part="student-id" size="10" autocomplete="off" spellcheck="false"></label></div>
+        ${local.desc.variants ? "" : idField}</div>
       <div class="row"><button type="button" data-action="copy-summary">${esc(t("exercise.copySummary"))}</button>
         <button type="button" data-action="download-hand-in">${esc(t("exercise.downloadHandIn"))}</button>
         <span role="status" data-part="copy-status"></span></div>
@@ -435,6 +438,9 @@ async function act(root, ctx, b) {
       key = "header.pressCopy";
     }
     root.querySelector('[data-part="copy-status"]').textContent = ctx.t(key);
+  } else if (action === "state-from-page") {
+    const { q, qd, qdd } = ctx.state;
+    fillState(root, ctx, { q, qd, qdd });
   } else if (action === "add-item") {
     addItem(root, ctx);
   } else if (action === "remove-item") {
@@ -478,6 +484,11 @@ function buildCompose(root, ctx) {
       <label><span>${esc(t("check.efforts"))}</span> <select data-part="compose-efforts">${opts(EFFORTS, "N m", (e) => t(`check.efforts.${e || "consistent"}`))}</select></label>
       <label><span>${esc(t("check.theta"))}</span> <select data-part="compose-theta">${opts(["joint", "dh"], "joint", (x) => t(x === "joint" ? "check.thetaJoint" : "check.thetaDh"))}</select></label>
     </div>
+    <fieldset class="compose-state" data-part="state-editor"><legend>${esc(t("exercise.stateTitle"))}</legend>
+      ${["q", "qd", "qdd"].map((k) => `<div class="row"><label><span>${esc(t(`exercise.state.${k}`, { unit: rateUnit(ctx, k) }))}</span>
+        <input type="text" data-state="${k}" size="34" spellcheck="false"></label></div>`).join("")}
+      <div class="row"><button type="button" data-action="state-from-page">${esc(t("exercise.stateFromPage"))}</button></div>
+    </fieldset>
     <fieldset class="compose-item"><legend>${esc(t("exercise.newItem"))}</legend>
       <div class="row">
         <label><span>${esc(t("exercise.kind"))}</span> <select data-action="compose-kind">${opts(KINDS, local.kind, (k) => t(`exercise.kind.${k}`))}</select></label>
@@ -514,6 +525,9 @@ function buildCompose(root, ctx) {
     </fieldset>
     ${classHtml(t, id)}`;
   showKindFields(root, local.kind);
+  // The state asked: the joints' q now, no rates unless the instructor sets them.
+  const zeros = state.q.map(() => 0);
+  fillState(root, ctx, { q: state.q, qd: local.draftState?.qd ?? zeros, qdd: local.draftState?.qdd ?? zeros });
   const symbolic = root.querySelector('[data-param="symbolic"]');
   symbolic.checked = ["link-transform", "transform"].includes(local.kind);
   updateCompose(root, ctx);
@@ -569,6 +583,46 @@ function addItem(root, ctx) {
   updateCompose(root, ctx);
 }
 
+/** The unit of the state editor's line `k` (q, qd, qdd) in the page's units: "°", "°/s", "rad/s²". */
+function rateUnit(ctx, k) {
+  const a = ctx.u.si ? "rad" : "°";
+  return { q: a, qd: `${a}/s`, qdd: `${a}/s²` }[k];
+}
+
+/** The state editor's fields from `s` (SI), each keeping its SI values while its text is as written. */
+function fillState(root, ctx, s) {
+  for (const k of ["q", "qd", "qdd"]) {
+    const input = root.querySelector(`[data-state="${k}"]`);
+    if (!input) continue;
+    const text = s[k].map((x, i) => {
+      const j = jointUnit(ctx.u, ctx.model.joints[i].type);
+      return fieldText(j.show(x), ctx.u.si ? 6 : 3);
+    }).join(", ");
+    input.value = text;
+    input.dataset.shown = text;
+    input.dataset.si = JSON.stringify(s[k]);
+  }
+}
+
+/** The state editor's state, SI; throws naming the line that is not one value per joint. */
+function readState(root, ctx) {
+  const out = {};
+  for (const k of ["q", "qd", "qdd"]) {
+    const input = root.querySelector(`[data-state="${k}"]`);
+    if (input.value === input.dataset.shown) {
+      out[k] = JSON.parse(input.dataset.si);
+      continue;
+    }
+    const parts = input.value.split(/[,\s]+/).filter(Boolean).map((x) => Number(x.replace("−", "-")));
+    const n = ctx.model.joints.length;
+    if (parts.length !== n || parts.some((x) => !Number.isFinite(x))) {
+      throw new Error(ctx.t("exercise.stateBad", { k: ctx.t(`exercise.state.${k}`, { unit: rateUnit(ctx, k) }), n }));
+    }
+    out[k] = parts.map((x, i) => jointUnit(ctx.u, ctx.model.joints[i].type).read(x));
+  }
+  return out;
+}
+
 /** The draft as the core's exercise description (src/check/exercise.rs). */
 function description(root, ctx) {
   const { local, state } = ctx;
@@ -584,14 +638,18 @@ function description(root, ctx) {
     },
     items: local.draft.items.map((i) => ({ ...i, symbolic: withState ? i.symbolic : i.quantity.kind !== "ik" })),
   };
-  if (withState) desc.state = { q: state.q, qd: state.qd, qdd: state.qdd };
-  // Each student's own q: the page's, ± the degrees asked, within the joints' limits (revolute joints).
+  const asked = withState ? readState(root, ctx) : null;
+  if (asked) {
+    desc.state = asked;
+    local.draftState = asked;
+  }
+  // Each student's own q: the exercise's, ± the degrees asked, within the joints' limits (revolute joints).
   const vary = Number(root.querySelector('[data-part="compose-vary"]').value) || 0;
   if (withState && vary > 0) {
     const d = (vary * Math.PI) / 180;
     desc.variants = {
       q: ctx.model.joints.map((j, i) => (j.type === "revolute"
-        ? [Math.max(ctx.limits[i][0], state.q[i] - d), Math.min(ctx.limits[i][1], state.q[i] + d)] : null)),
+        ? [Math.max(ctx.limits[i][0], asked.q[i] - d), Math.min(ctx.limits[i][1], asked.q[i] + d)] : null)),
     };
   }
   return desc;

@@ -333,6 +333,7 @@ const en = {
   // ---- coursework: what shows before its strings load (the rest: strings/coursework-en.js)
   "check.summary": "Check my derivation",
   "exercise.panelTitle": "Exercise",
+  "exercise.banner": "An exercise is open: go to its items ↓",
   "exercise.hiddenValue": "Hidden until the exercise's item is checked right or revealed.",
 
   // ---- importing a URDF (web/ui/urdf-import.js)

@@ -326,6 +326,7 @@ const zh = {
   // ---- coursework: what shows before its strings load (the rest: strings/coursework-zh-CN.js)
   "check.summary": "检查我的推导",
   "exercise.panelTitle": "练习",
+  "exercise.banner": "本页打开了一个练习：转到练习各项 ↓",
   "exercise.hiddenValue": "在练习的这一项检查正确或显示答案之前隐藏。",
 
   // ---- 导入 URDF（web/ui/urdf-import.js）
