@@ -12,8 +12,12 @@
 //!   560 with random seeds: whatever the closed form reaches, the numeric solver
 //!   must reach too (issue 11 found one it missed).
 //!
-//! `LITTLERA_FUZZ_SECONDS` (default 6 per part) bounds the time,
-//! `LITTLERA_FUZZ_SEED` (default 1) picks the run. A finding panics with the case
+//! Each part runs a fixed number of cases (3,000 models, 2,000 targets;
+//! `LITTLERA_FUZZ_CASES` sets another), so every run, debug or release, on a
+//! fast machine or a busy one, covers the same inputs. `LITTLERA_FUZZ_SECONDS`
+//! (default 60 per part) is only a cap against a machine far slower than
+//! expected: a run it cuts short says so. `LITTLERA_FUZZ_SEED` (default 1)
+//! picks the run. A finding panics with the case
 //! number, the seed and the input, which `LITTLERA_FUZZ_SEED=s LITTLERA_FUZZ_CASE=n`
 //! replays alone.
 #![cfg(not(target_arch = "wasm32"))]
@@ -36,6 +40,7 @@ mod ranges;
 struct Run {
     seed: u64,
     budget: Duration,
+    count: Option<u64>,
     only: Option<u64>,
 }
 
@@ -44,15 +49,17 @@ impl Run {
         let var = |name: &str| std::env::var(name).ok().and_then(|v| v.parse::<u64>().ok());
         Run {
             seed: var("LITTLERA_FUZZ_SEED").unwrap_or(1),
-            budget: Duration::from_secs(var("LITTLERA_FUZZ_SECONDS").unwrap_or(6)),
+            budget: Duration::from_secs(var("LITTLERA_FUZZ_SECONDS").unwrap_or(60)),
+            count: var("LITTLERA_FUZZ_CASES"),
             only: var("LITTLERA_FUZZ_CASE"),
         }
     }
 
-    /// Runs `case(n, rng)` for n = 0, 1, ... until the time is spent (or only the
-    /// case asked for); each case has its own generator, so it replays alone.
-    /// Returns the number of cases run.
-    fn cases(&self, part: u64, mut case: impl FnMut(u64, &mut fastrand::Rng)) -> u64 {
+    /// Runs `case(n, rng)` for n = 0 .. `count` (the part's own, unless the
+    /// environment sets one; or only the case asked for), stopping early only
+    /// at the time cap, which it reports; each case has its own generator, so
+    /// it replays alone. Returns the number of cases run.
+    fn cases(&self, part: u64, count: u64, mut case: impl FnMut(u64, &mut fastrand::Rng)) -> u64 {
         let start = Instant::now();
         let rng_of = |n: u64| {
             fastrand::Rng::with_seed(
@@ -63,12 +70,18 @@ impl Run {
             case(n, &mut rng_of(n));
             return 1;
         }
-        let mut n = 0;
-        while start.elapsed() < self.budget {
+        let count = self.count.unwrap_or(count);
+        for n in 0..count {
+            if start.elapsed() >= self.budget {
+                println!(
+                    "the time cap of {:?} stopped part {part} after {n} of {count} cases",
+                    self.budget
+                );
+                return n;
+            }
             case(n, &mut rng_of(n));
-            n += 1;
         }
-        n
+        count
     }
 }
 
@@ -147,7 +160,14 @@ fn mutated_model(rng: &mut fastrand::Rng) -> String {
     }
     let mut text = v.to_string();
     match rng.u32(..8) {
-        0 => text.truncate(rng.usize(..=text.len())),
+        0 => {
+            // A cut on a char boundary (the presets' notes hold non-ASCII text).
+            let mut k = rng.usize(..=text.len());
+            while !text.is_char_boundary(k) {
+                k -= 1;
+            }
+            text.truncate(k);
+        }
         1 if !text.is_empty() => {
             let mut bytes = text.into_bytes();
             let k = rng.usize(..bytes.len());
@@ -230,7 +250,7 @@ fn compute_everything(model: &Model, rng: &mut fastrand::Rng) {
 fn the_model_loader_and_the_core_never_panic_on_mutated_models() {
     let run = Run::from_env();
     let (mut accepted, mut refused) = (0, 0);
-    let count = run.cases(1, |n, rng| {
+    let count = run.cases(1, 3000, |n, rng| {
         let text = mutated_model(rng);
         let outcome = catch_unwind(AssertUnwindSafe(|| match Model::from_json(&text) {
             Err(e) => {
@@ -260,7 +280,7 @@ fn the_model_loader_and_the_core_never_panic_on_mutated_models() {
         }
     });
     println!("{count} mutated models: {accepted} accepted, {refused} refused");
-    // (A run cut short by a busy machine may see too few to say.)
+    // (A run cut short by the time cap may see too few to say.)
     if count >= 1000 {
         assert!(
             accepted > 0 && refused > 0,
@@ -273,7 +293,7 @@ fn the_model_loader_and_the_core_never_panic_on_mutated_models() {
 fn the_numeric_solver_reaches_whatever_the_closed_form_reaches() {
     let run = Run::from_env();
     let mut compared = 0;
-    let count = run.cases(2, |n, rng| {
+    let count = run.cases(2, 2000, |n, rng| {
         let (name, mode) = [("littlera", TargetMode::PositionAxis), ("puma560", TargetMode::Pose)][rng.usize(..2)];
         let arm = preset(name).expect("a preset");
         let q: Vec<f64> = arm.limits().map(|(lo, hi)| lo + (hi - lo) * rng.f64()).collect();
