@@ -63,7 +63,7 @@ build:
 ## runs each, again if the browser has not begun it within a minute) and, as built by
 ## `make build`, in Node: one call of each method (tests/node/smoke.mjs), JavaScript
 ## exceptions at the boundary (exceptions.mjs, stack.mjs; guard.mjs on web/pkg-extra:
-## the guard on `Exercise` too) and a seeded-mutation fuzz test of 5 s (fuzz.mjs; see
+## the guard on `Exercise` too) and a seeded-mutation fuzz test of 20,000 calls (fuzz.mjs; see
 ## the README).
 NODE_TESTS = tests/node/smoke.mjs tests/node/exceptions.mjs tests/node/stack.mjs tests/node/fuzz.mjs
 test-wasm: build

@@ -1,4 +1,4 @@
-// A seeded-mutation fuzz test of the JavaScript API, bounded in time: random
+// A seeded-mutation fuzz test of the JavaScript API, a fixed number of calls: random
 // calls of every method with good arguments mutated (wrong types, NaN, huge
 // numbers, long strings, sparse and typed arrays) or made to throw (revoked
 // Proxies, throwing getters and traps, a throwing toJSON, getters that call back
@@ -7,18 +7,20 @@
 // same Robot keeps giving its reference answer, and the module's shadow stack
 // and memory do not move.
 //
-//   node --test tests/node/fuzz.mjs
-//   LITTLERA_FUZZ_SECONDS=600 LITTLERA_FUZZ_SEED=7 node --test tests/node/fuzz.mjs
+//   node --test tests/node/fuzz.mjs                  (20,000 calls)
+//   LITTLERA_FUZZ_CASES=1000000 LITTLERA_FUZZ_SECONDS=600 LITTLERA_FUZZ_SEED=7 node --test tests/node/fuzz.mjs
 //
-// A finding fails with the seed and the number of the call; the same seed
-// replays the same calls.
+// Every run makes the same calls, on any machine: the time (default 60 s) is
+// only a cap, and a run it stops says so. A finding fails with the seed and the
+// number of the call; the same seed replays the same calls.
 
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { load } from "./package.mjs";
 
 const { Robot, wasm } = await load();
-const seconds = Number(process.env.LITTLERA_FUZZ_SECONDS ?? 5);
+const seconds = Number(process.env.LITTLERA_FUZZ_SECONDS ?? 60);
+const cases = Number(process.env.LITTLERA_FUZZ_CASES ?? 20000);
 const seed = Number(process.env.LITTLERA_FUZZ_SEED ?? 1);
 
 /** mulberry32: a small seeded generator. */
@@ -109,7 +111,11 @@ test(`seeded mutation of every method's arguments (seed ${seed}, ${seconds} s)`,
   let before = null;
   const deadline = performance.now() + seconds * 1000;
   let calls = 0, errors = 0;
-  for (; performance.now() < deadline; calls++) {
+  for (; calls < cases; calls++) {
+    if (performance.now() >= deadline) {
+      t.diagnostic(`the time cap of ${seconds} s stopped the run after ${calls} of ${cases} calls`);
+      break;
+    }
     const [name, good] = pick(methods)();
     const args = good.map((a) => (random() < 0.3 ? mutated(a) : a));
     const place = `call ${calls} (LITTLERA_FUZZ_SEED=${seed}): ${name}`;
