@@ -9,7 +9,9 @@ use littlera::check::efforts;
 use littlera::check::exercise::{
     Exercise, Outcome, Outcome::Open, Outcome::Revealed, Outcome::Right,
 };
-use littlera::check::hand_in::{csv, gradebook_csv, read_roster, Answered, HandIn, Mark};
+use littlera::check::hand_in::{
+    csv, csv as csv_rows, gradebook_csv, read_roster, Answered, HandIn, Mark,
+};
 use littlera::check::quantity::{Frame, Part, RneItem};
 use littlera::check::report::short as check_short;
 use littlera::check::{
@@ -1281,7 +1283,10 @@ fn sixty_hand_ins_are_regraded_into_a_gradebook_with_the_copies_flagged() {
     // Student 57 edited the hand-in by hand: τ (zeros) claimed right.
     hand_ins[57].items[2].outcome = Right;
     let mut data = Data::new(&arm);
-    let graded = ex.grade(&arm, &mut data, &hand_ins).unwrap();
+    // Student 58 handed in twice, once under student 59's ID.
+    hand_ins[59].id = " S1058".into();
+    let read: Vec<Result<HandIn, String>> = hand_ins.iter().cloned().map(Result::Ok).collect();
+    let graded = ex.grade(&arm, &mut data, &read);
     assert_eq!(graded.len(), 60);
     use Mark::{Blank, Revealed as Shown, Right as Ok, Wrong};
     for (k, g) in graded.iter().enumerate().take(56) {
@@ -1358,15 +1363,62 @@ fn sixty_hand_ins_are_regraded_into_a_gradebook_with_the_copies_flagged() {
         lines[4],
         "Student 3,s1003,1,4,right,blank,revealed,blank,2026-12-25T10:00:00Z,"
     );
-    // Another exercise's hand-in is refused, naming it.
+    assert!(
+        graded[58]
+            .flags
+            .iter()
+            .any(|f| f == "the same ID as Student 59 (S1058)"),
+        "{:?}",
+        graded[58].flags
+    );
+    // Another exercise's hand-in, and one that is no hand-in: a row each says
+    // why, and the rest are graded.
     let other = Exercise::read(&exercise_json()).unwrap();
     let stray = hand_in_of(&other, &arm, 0, "right");
+    let three: [Result<HandIn, String>; 3] = [
+        Result::Ok(hand_ins[0].clone()),
+        Result::Ok(stray),
+        Err("handIns[2]: not JSON".into()),
+    ];
+    let rows = ex.grade(&arm, &mut data, &three);
+    assert_eq!(rows[0].marks, [Ok, Blank, Ok, Blank]);
+    assert!(
+        rows[1]
+            .problem
+            .starts_with("handIns[1]: a hand-in of another exercise"),
+        "{}",
+        rows[1].problem
+    );
+    assert_eq!(rows[2].problem, "handIns[2]: not JSON");
+    let csv = gradebook_csv(&ex, &arm, &rows);
+    assert!(csv.contains("\r\nStudent 0,s1000,,4,,,,,2026-12-25T10:00:00Z,\"not graded: handIns[1]: a hand-in of another exercise"), "{csv}");
+    // A hand-in's options are checked when it is made.
+    let bad = Answered {
+        answer: "1".into(),
+        options: json!({ "units": "cm" }),
+        outcome: Outcome::Open,
+    };
     let e = ex
-        .grade(&arm, &mut data, &[hand_ins[0].clone(), stray])
+        .hand_in(
+            "Ana",
+            "s1",
+            "",
+            vec![bad.clone(), bad.clone(), bad.clone(), bad],
+        )
         .unwrap_err();
     assert!(
-        e.starts_with("handIns[1] (Student 0): a hand-in of another exercise"),
+        e.starts_with("items[0].options.units: unknown unit \"cm\""),
         "{e}"
+    );
+    // Names that a spreadsheet would run as formulas are not.
+    assert_eq!(
+        csv_rows(&[vec![
+            "=HYPERLINK(1)".into(),
+            "-s1".into(),
+            "+1".into(),
+            "@x".into()
+        ]]),
+        "'=HYPERLINK(1),'-s1,'+1,'@x\r\n"
     );
 }
 
@@ -1402,6 +1454,11 @@ fn a_roster_is_read_from_csv() {
     assert_eq!(
         read_roster(&text).unwrap(),
         [("Li, Bo".to_string(), "s\"2".to_string())]
+    );
+    // An Excel export's byte-order mark before the heading.
+    assert_eq!(
+        read_roster("\u{feff}name,id\nAna,s1\n").unwrap(),
+        [("Ana".to_string(), "s1".to_string())]
     );
 }
 

@@ -613,20 +613,25 @@ fn a_class_variants_hand_ins_and_the_gradebook() {
     let csv = text(&get(&graded, "csv"));
     assert!(csv.starts_with("Student,ID,Score,Out of,\"1. g(q), at the exercise's state\",Handed in,Flags\r\nAna Li,s1001,1,1,right,"), "{csv}");
     // Bad input names its place.
-    let e = text(
-        &ex.grade(&arm, js(r#"["not json"]"#))
-            .unwrap_err()
-            .message()
-            .into(),
+    // A hand-in that is not one gets a row saying why; the others are graded.
+    let graded = ex
+        .grade(
+            &arm,
+            js(r#"["not json", { "exercise": "v1.x", "items": [] }]"#),
+        )
+        .unwrap();
+    let rows = js_sys::Array::from(&get(&graded, "rows"));
+    let problem = |k: u32| text(&get(&rows.get(k), "problem"));
+    assert!(
+        problem(0).starts_with("handIns[0]: not JSON"),
+        "{}",
+        problem(0)
     );
-    assert!(e.starts_with("handIns[0]: not JSON"), "{e}");
-    let e = text(
-        &ex.grade(&arm, js(r#"[{ "exercise": "v1.x", "items": [] }]"#))
-            .unwrap_err()
-            .message()
-            .into(),
+    assert!(
+        problem(1).starts_with("handIns[1].handIn: missing"),
+        "{}",
+        problem(1)
     );
-    assert!(e.starts_with("handIns[0].handIn: missing"), "{e}");
     let e = text(
         &ex.hand_in("Ana", "s1", "", js("[]"))
             .unwrap_err()

@@ -288,9 +288,9 @@ impl Exercise {
 
     /// Re-grades hand-ins (objects, or their JSON text) of this exercise:
     /// `{ rows, csv }`, a row per hand-in (`student, id, time, marks, notes,
-    /// score, flags`; each mark "right", "wrong", "blank" or "revealed") and
-    /// the gradebook as CSV. Throws naming the first hand-in that is not one,
-    /// or is of another exercise.
+    /// score, flags, problem`; each mark "right", "wrong", "blank" or
+    /// "revealed"; `problem` says why a hand-in could not be graded, and the
+    /// others still are) and the gradebook as CSV.
     #[wasm_bindgen(unchecked_return_type = "{ rows: object[]; csv: string }")]
     pub fn grade(
         &self,
@@ -306,20 +306,23 @@ impl Exercise {
         let serde_json::Value::Array(list) = list else {
             return Err(fail("handIns: expected an array of hand-ins"));
         };
-        let mut read = Vec::with_capacity(list.len());
-        for (k, v) in list.iter().enumerate() {
-            let place = format!("handIns[{k}]");
-            let v = match v {
-                serde_json::Value::String(text) => serde_json::from_str(text)
-                    .map_err(|e| fail(format!("{place}: not JSON ({e})")))?,
-                other => other.clone(),
-            };
-            read.push(HandIn::read(&v, &place).map_err(fail)?);
-        }
+        // Each hand-in read on its own: one that is not one gets a row saying why.
+        let read: Vec<Result<HandIn, String>> = list
+            .iter()
+            .enumerate()
+            .map(|(k, v)| {
+                let place = format!("handIns[{k}]");
+                let v = match v {
+                    serde_json::Value::String(text) => serde_json::from_str(text)
+                        .map_err(|e| format!("{place}: not JSON ({e})"))?,
+                    other => other.clone(),
+                };
+                HandIn::read(&v, &place)
+            })
+            .collect();
         let rows = self
             .exercise
-            .grade(&self.model, &mut robot.scratch().data, &read)
-            .map_err(fail)?;
+            .grade(&self.model, &mut robot.scratch().data, &read);
         let csv = hand_in::gradebook_csv(&self.exercise, &self.model, &rows);
         to_js_with_nulls(&serde_json::json!({ "rows": rows, "csv": csv }))
     }

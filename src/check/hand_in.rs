@@ -25,6 +25,7 @@ use serde_json::{json, Map, Value};
 use super::exercise::{Exercise, Outcome};
 use super::fields::{describe, Object};
 use super::quantity::Quantity;
+use super::variant::normalise_id;
 use super::{Answer, Status};
 use crate::model::Model;
 use crate::Data;
@@ -203,6 +204,26 @@ pub struct Graded {
     pub score: usize,
     /// What grading found that a mark does not say.
     pub flags: Vec<String>,
+    /// Why this hand-in could not be graded ("" if it was): not a hand-in, one
+    /// of another exercise, an option the checker does not know. One such
+    /// hand-in never stops the others.
+    pub problem: String,
+}
+
+impl Graded {
+    /// The row of a hand-in that could not be graded.
+    fn refused(student: &str, id: &str, time: &str, problem: String) -> Graded {
+        Graded {
+            student: student.to_string(),
+            id: id.to_string(),
+            time: time.to_string(),
+            marks: Vec::new(),
+            notes: Vec::new(),
+            score: 0,
+            flags: Vec::new(),
+            problem,
+        }
+    }
 }
 
 impl Exercise {
@@ -217,6 +238,11 @@ impl Exercise {
     ) -> Result<HandIn, String> {
         let outcome: Vec<Outcome> = items.iter().map(|i| i.outcome).collect();
         let code = self.code(&outcome, student)?;
+        // Options the checker will read at grading, checked now, with their place.
+        for (k, item) in items.iter().enumerate() {
+            self.options_with(&item.options, &self.model()?)
+                .map_err(|e| format!("items[{k}].{e}"))?;
+        }
         Ok(HandIn {
             exercise: self.link(),
             student: student.trim().to_string(),
@@ -227,40 +253,57 @@ impl Exercise {
         })
     }
 
-    /// Re-grades `hand_ins` (of this exercise; another's is an error naming
-    /// it): each answer checked again at its student's variant, then the
-    /// flags across the class (see the module docs).
+    /// Re-grades `hand_ins` as read (each a hand-in, or why it could not be
+    /// read): each answer checked again at its student's variant, then the
+    /// flags across the class (see the module docs). A hand-in that is not
+    /// one of this exercise's gets a row that says why; the others are graded.
     pub fn grade(
         &self,
         model: &Model,
         data: &mut Data,
-        hand_ins: &[HandIn],
-    ) -> Result<Vec<Graded>, String> {
+        hand_ins: &[Result<HandIn, String>],
+    ) -> Vec<Graded> {
         let link = self.link();
         let n = self.items.len();
-        for (h, hand_in) in hand_ins.iter().enumerate() {
-            let theirs = Exercise::from_link(&hand_in.exercise)
-                .map_err(|e| format!("handIns[{h}] ({}): {e}", hand_in.student))?;
-            if theirs.link() != link {
-                return Err(format!(
-                    "handIns[{h}] ({}): a hand-in of another exercise ({:?})",
-                    hand_in.student, theirs.title
-                ));
-            }
-            if hand_in.items.len() != n {
-                return Err(format!(
-                    "handIns[{h}] ({}): {} items but the exercise has {n}",
-                    hand_in.student,
-                    hand_in.items.len()
-                ));
-            }
-        }
         let mut out = Vec::with_capacity(hand_ins.len());
-        for hand_in in hand_ins {
-            out.push(self.grade_one(model, data, hand_in)?);
+        let mut graded: Vec<(usize, &HandIn)> = Vec::new();
+        for (h, read) in hand_ins.iter().enumerate() {
+            let hand_in = match read {
+                Ok(x) => x,
+                Err(e) => {
+                    out.push(Graded::refused("", "", "", e.clone()));
+                    continue;
+                }
+            };
+            let refuse = |problem: String| {
+                Graded::refused(&hand_in.student, &hand_in.id, &hand_in.time, problem)
+            };
+            let problem = match Exercise::from_link(&hand_in.exercise) {
+                Err(e) => Some(format!("handIns[{h}]: {e}")),
+                Ok(theirs) if theirs.link() != link => Some(format!(
+                    "handIns[{h}]: a hand-in of another exercise ({:?})",
+                    theirs.title
+                )),
+                Ok(_) if hand_in.items.len() != n => Some(format!(
+                    "handIns[{h}]: {} items but the exercise has {n}",
+                    hand_in.items.len()
+                )),
+                Ok(_) => None,
+            };
+            if let Some(p) = problem {
+                out.push(refuse(p));
+                continue;
+            }
+            match self.grade_one(model, data, hand_in) {
+                Ok(g) => {
+                    graded.push((out.len(), hand_in));
+                    out.push(g);
+                }
+                Err(e) => out.push(refuse(format!("handIns[{h}]: {e}"))),
+            }
         }
-        self.flag_copies(model, data, hand_ins, &mut out)?;
-        Ok(out)
+        self.flag_copies(model, data, &graded, &mut out);
+        out
     }
 
     fn grade_one(&self, model: &Model, data: &mut Data, h: &HandIn) -> Result<Graded, String> {
@@ -296,6 +339,7 @@ impl Exercise {
             marks,
             notes,
             flags,
+            problem: String::new(),
         })
     }
 
@@ -336,33 +380,47 @@ impl Exercise {
         Ok((Mark::Wrong, note))
     }
 
-    /// Flags two hand-ins with the same wrong answer to an item, and an answer
-    /// at the state that is wrong for its student's variant but right for
-    /// another student's.
+    /// Flags two hand-ins with the same wrong answer to an item, two with the
+    /// same ID, and an answer at the state that is wrong for its student's
+    /// variant but right for another student's. `hand_ins` are the graded
+    /// ones, each with its row in `graded`.
     fn flag_copies(
         &self,
         model: &Model,
         data: &mut Data,
-        hand_ins: &[HandIn],
+        hand_ins: &[(usize, &HandIn)],
         graded: &mut [Graded],
-    ) -> Result<(), String> {
+    ) {
         let squeeze = |s: &str| s.split_whitespace().collect::<String>();
-        for k in 0..self.items.len() {
-            let wrong: Vec<usize> = (0..hand_ins.len())
-                .filter(|&h| graded[h].marks[k] == Mark::Wrong)
+        for &(row, h) in hand_ins {
+            let id = normalise_id(&h.id);
+            let same: Vec<String> = hand_ins
+                .iter()
+                .filter(|(r, g)| *r != row && !id.is_empty() && normalise_id(&g.id) == id)
+                .map(|(_, g)| who(g))
                 .collect();
-            for &h in &wrong {
+            if !same.is_empty() {
+                graded[row]
+                    .flags
+                    .push(format!("the same ID as {}", some_of(&same)));
+            }
+        }
+        for k in 0..self.items.len() {
+            let wrong: Vec<(usize, &HandIn)> = hand_ins
+                .iter()
+                .copied()
+                .filter(|&(row, _)| graded[row].marks[k] == Mark::Wrong)
+                .collect();
+            for &(row, h) in &wrong {
                 let same: Vec<String> = wrong
                     .iter()
-                    .filter(|&&g| {
-                        g != h
-                            && squeeze(&hand_ins[h].items[k].answer)
-                                == squeeze(&hand_ins[g].items[k].answer)
+                    .filter(|&&(r, g)| {
+                        r != row && squeeze(&h.items[k].answer) == squeeze(&g.items[k].answer)
                     })
-                    .map(|&g| who(&hand_ins[g]))
+                    .map(|(_, g)| who(g))
                     .collect();
                 if !same.is_empty() {
-                    graded[h].flags.push(format!(
+                    graded[row].flags.push(format!(
                         "item {}: the same wrong answer as {}",
                         k + 1,
                         some_of(&same)
@@ -374,14 +432,18 @@ impl Exercise {
             if !at_state || self.variants.is_none() {
                 continue;
             }
-            for &h in &wrong {
-                for (g, other) in hand_ins.iter().enumerate() {
-                    if g == h || other.id.is_empty() || other.id == hand_ins[h].id {
+            for &(row, h) in &wrong {
+                let own = normalise_id(&h.id);
+                for &(_, other) in hand_ins {
+                    let theirs = normalise_id(&other.id);
+                    if theirs.is_empty() || theirs == own {
                         continue;
                     }
-                    let (mark, _) = self.mark(model, data, k, &hand_ins[h].items[k], &other.id)?;
-                    if mark == Mark::Right {
-                        graded[h].flags.push(format!(
+                    let right = self
+                        .mark(model, data, k, &h.items[k], &other.id)
+                        .is_ok_and(|(m, _)| m == Mark::Right);
+                    if right {
+                        graded[row].flags.push(format!(
                             "item {}: right for {}'s variant, not their own",
                             k + 1,
                             who(other)
@@ -391,7 +453,6 @@ impl Exercise {
                 }
             }
         }
-        Ok(())
     }
 }
 
@@ -405,10 +466,11 @@ fn some_of(names: &[String]) -> String {
 
 /// A student as flags name them: "Ana Li (s1234)".
 fn who(h: &HandIn) -> String {
-    match (h.student.is_empty(), h.id.is_empty()) {
-        (false, false) => format!("{} ({})", h.student, h.id),
-        (false, true) => h.student.clone(),
-        (true, false) => h.id.clone(),
+    let (name, id) = (h.student.trim(), h.id.trim());
+    match (name.is_empty(), id.is_empty()) {
+        (false, false) => format!("{name} ({id})"),
+        (false, true) => name.to_string(),
+        (true, false) => id.to_string(),
         (true, true) => "a student with no name".to_string(),
     }
 }
@@ -438,9 +500,18 @@ pub fn gradebook_csv(exercise: &Exercise, model: &Model, graded: &[Graded]) -> S
             g.score.to_string(),
             exercise.items.len().to_string(),
         ];
-        row.extend(g.marks.iter().map(|m| mark_name(*m).to_string()));
+        if g.problem.is_empty() {
+            row.extend(g.marks.iter().map(|m| mark_name(*m).to_string()));
+        } else {
+            row[2] = String::new();
+            row.extend(exercise.items.iter().map(|_| String::new()));
+        }
         row.push(g.time.clone());
-        row.push(g.flags.join("; "));
+        let mut flags = g.flags.clone();
+        if !g.problem.is_empty() {
+            flags.insert(0, format!("not graded: {}", g.problem));
+        }
+        row.push(flags.join("; "));
         rows.push(row);
     }
     csv(&rows)
@@ -458,14 +529,22 @@ pub fn mark_name(m: Mark) -> &'static str {
 }
 
 /// Rows as CSV: a field with a comma, a quote or a line break is quoted,
-/// its quotes doubled; lines end in CRLF.
+/// its quotes doubled; lines end in CRLF. A field a spreadsheet would run as
+/// a formula (it starts with `=`, `+`, `-`, `@`, a tab or a carriage return:
+/// names and IDs come from students) starts with an apostrophe instead, as
+/// OWASP advises for CSV injection.
 #[must_use]
 pub fn csv(rows: &[Vec<String>]) -> String {
     let field = |f: &String| {
+        let f = if f.starts_with(['=', '+', '-', '@', '\t', '\r']) {
+            format!("'{f}")
+        } else {
+            f.clone()
+        };
         if f.contains([',', '"', '\n', '\r']) {
             format!("\"{}\"", f.replace('"', "\"\""))
         } else {
-            f.clone()
+            f
         }
     };
     rows.iter()
@@ -477,6 +556,8 @@ pub fn csv(rows: &[Vec<String>]) -> String {
 /// `name,id` is a heading, left out); quoted fields as [`csv`] writes them.
 pub fn read_roster(text: &str) -> Result<Vec<(String, String)>, String> {
     let mut out = Vec::new();
+    // A spreadsheet's export may begin with a byte-order mark.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     for (k, line) in text.lines().enumerate() {
         if line.trim().is_empty() {
             continue;

@@ -391,7 +391,8 @@ for (const backend of BACKENDS) {
       assert.notDeepEqual(rosterQ[0], rosterQ[1], "two students, two states");
       const [dl] = await Promise.all([teacher.waitForEvent("download"), compose.locator('[data-action="download-links"]').click()]);
       const linksCsv = readFileSync(await dl.path(), "utf8");
-      assert.equal(linksCsv.split("\r\n")[0], "Name,ID,Link");
+      assert.ok(linksCsv.startsWith("\ufeff"), "a byte-order mark, so a spreadsheet reads UTF-8");
+      assert.equal(linksCsv.slice(1).split("\r\n")[0], "Name,ID,Link");
       assert.ok(linksCsv.includes(`"Chen, Bo",s1002,${link}&student=s1002\r\n`), linksCsv);
 
       // ---- Ana opens her personal link: her own state, stated; τ there checks right.
@@ -462,19 +463,22 @@ for (const backend of BACKENDS) {
       await compose.locator('[data-part="hand-in-files"]').setInputFiles([
         { name: "hand-in-s1001.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(anaHandIn)) },
         { name: "hand-in-s1002.json", mimeType: "application/json", buffer: boHandIn }]);
-      await compose.locator('[data-part="hand-ins"]').fill(more.join("\n"));
+      // And one that is no hand-in of this kit's: a row says why, the 60 are graded.
+      await compose.locator('[data-part="hand-ins"]').fill(`${more.join("\n")}\n{ "handIn": 2, "exercise": "v1.x", "items": [] }`);
       await compose.locator('[data-part="grade-status"]').evaluate((e) => { e.textContent = ""; });
       await compose.locator('[data-action="grade"]').click();
       await teacher.waitForFunction(() => document.querySelector('#exercise-body [data-part="grade-status"]').textContent !== "");
       assert.equal(await compose.locator('[data-part="grade-status"]').getAttribute("class"), "status good",
         await compose.locator('[data-part="grade-status"]').textContent());
       const ms = Number(await compose.locator('[data-part="grade-status"]').getAttribute("data-ms"));
-      t.diagnostic(`graded 60 hand-ins in the page in ${ms} ms (${backend})`);
+      t.diagnostic(`graded 61 hand-ins (60 and one refused) in the page in ${ms} ms (${backend})`);
       const table = await compose.locator('[data-part="gradebook"] tbody tr').evaluateAll((trs) => trs.map((tr) => ({
         id: tr.dataset.id, marks: [...tr.querySelectorAll("td[data-mark]")].map((td) => td.dataset.mark),
         flags: tr.querySelector('[data-part="flags"]').textContent,
       })));
-      assert.equal(table.length, 60);
+      assert.equal(table.length, 61);
+      const refused = await compose.locator('[data-part="gradebook"] tbody tr[data-problem]').textContent();
+      assert.match(refused, /not graded: handIns\[\d+\]\.handIn: format the number 2 is not one this kit reads/);
       const byId = Object.fromEntries(table.map((r) => [r.id, r]));
       assert.deepEqual(byId.s2000.marks, ["right", "blank"]);
       assert.deepEqual(byId.s2001.marks, ["wrong", "blank"]);
@@ -486,7 +490,9 @@ for (const backend of BACKENDS) {
       assert.match(byId.s2001.flags, /^item 1: the same wrong answer as Student 5 \(s2005\), Student 9 \(s2009\), Student 13 \(s2013\) and 11 more$/);
       assert.equal(byId.s2000.flags, "");
       const [gradebook] = await Promise.all([teacher.waitForEvent("download"), compose.locator('[data-action="download-gradebook"]').click()]);
-      const csv = readFileSync(await gradebook.path(), "utf8");
+      const file = readFileSync(await gradebook.path(), "utf8");
+      assert.ok(file.startsWith("\ufeff"));
+      const csv = file.slice(1);
       // The page shows the same text (a text area's value has its line ends as LF).
       assert.equal(await compose.locator('[data-part="gradebook-csv"]').inputValue(), csv.replaceAll("\r\n", "\n"));
       const lines = csv.split("\r\n");

@@ -48,9 +48,9 @@ export function answerForm(t, { id, units = "mm", label, buttons = "", theta = "
  */
 export const EFFORTS = ["N m", "N mm", "kg cm", ""];
 
-/** The options `torque` and `force` of a form's choice (none for "": consistent with the lengths). */
+/** The options `torque` and `force` of a form's choice ("": consistent with the lengths, said so over an exercise's own). */
 export function effortOptions(choice) {
-  return choice ? { torque: choice, force: "N" } : {};
+  return choice ? { torque: choice, force: "N" } : { torque: "consistent", force: "consistent" };
 }
 
 /** The form's choice for options that say `torque` (an exercise's): "" where they say none. */

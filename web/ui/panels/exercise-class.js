@@ -39,7 +39,8 @@ async function exerciseOfLink(root) {
 
 /** A personal link: the exercise's link with the student's ID (PageState's `student=`). */
 export function personalLink(link, id) {
-  return `${link}&student=${encodeURIComponent(id)}`;
+  const plain = link.replace(/&student=[^&#]*/g, "");
+  return `${plain}&student=${encodeURIComponent(id)}`;
 }
 
 /** A state in the page's units: "20°, 35°, −40°, …". */
@@ -126,10 +127,15 @@ export async function classAction(root, ctx, action) {
       const n = ex.itemCount;
       const head = `<thead><tr><th scope="col">${esc(t("exercise.studentName"))}</th><th scope="col">ID</th><th scope="col">${esc(t("exercise.score"))}</th>` +
         [...Array(n).keys()].map((k) => `<th scope="col">${k + 1}</th>`).join("") + `<th scope="col">${esc(t("exercise.flags"))}</th></tr></thead>`;
-      const body = rows.map((r) => `<tr data-id="${esc(r.id)}"><th scope="row">${esc(r.student)}</th><td>${esc(r.id)}</td><td>${r.score} / ${n}</td>` +
-        r.marks.map((m, k) => `<td class="mark ${m}" data-mark="${m}" title="${esc(r.notes[k] || t(`exercise.mark.${m}`))}">` +
-          `<span aria-hidden="true">${MARK[m]}</span> <span class="sr-only">${esc(t(`exercise.mark.${m}`))}</span></td>`).join("") +
-        `<td class="flags" data-part="flags">${r.flags.map((f) => esc(f)).join("<br>")}</td></tr>`).join("");
+      const body = rows.map((r) => {
+        const head = `<tr data-id="${esc(r.id)}"${r.problem ? ' data-problem=""' : ""}><th scope="row">${esc(r.student)}</th><td>${esc(r.id)}</td>`;
+        // A hand-in that could not be graded: why, across its row.
+        if (r.problem) return `${head}<td>–</td><td colspan="${n}"></td><td class="flags bad" data-part="flags">${esc(t("exercise.notGraded", { problem: r.problem }))}</td></tr>`;
+        return `${head}<td>${r.score} / ${n}</td>` +
+          r.marks.map((m, k) => `<td class="mark ${m}" data-mark="${m}" title="${esc(r.notes[k] || t(`exercise.mark.${m}`))}">` +
+            `<span aria-hidden="true">${MARK[m]}</span> <span class="sr-only">${esc(t(`exercise.mark.${m}`))}</span></td>`).join("") +
+          `<td class="flags" data-part="flags">${r.flags.map((f) => esc(f)).join("<br>")}</td></tr>`;
+      }).join("");
       part("gradebook").innerHTML = head + `<tbody>${body}</tbody>`;
       local.gradebookCsv = csv;
       const area = part("gradebook-csv");
@@ -160,9 +166,9 @@ export async function readHandInFiles(input, ctx) {
   ctx.local.handInFiles = texts.flatMap(splitHandIns);
 }
 
-/** Saves `text` as a file named `name` (the browser's download). */
+/** Saves `text` as a file named `name` (the browser's download); a CSV starts with a byte-order mark, so a spreadsheet reads it as UTF-8 (Chinese names). */
 export function download(text, name, type) {
-  const url = URL.createObjectURL(new Blob([text], { type }));
+  const url = URL.createObjectURL(new Blob([type === "text/csv" ? "\ufeff" : "", text], { type }));
   const a = document.createElement("a");
   a.href = url;
   a.download = name;

@@ -168,9 +168,8 @@ export function hiddenOf(desc, open, rneSteps, joints) {
       keys.add("jacobian");
     } else if (q.kind === "jacobian") {
       keys.add("jacobian");
-      // With q̇ set to a unit vector, the last link's ω and v are a column (in frame n).
-      asked("omega", n);
-      asked("v", n);
+      // With q̇ (or q̈, at rest) set to a unit vector, the last link's ω and v (ω̇ and v̇) are a column (in frame n).
+      for (const quantity of ["omega", "v", "omegadot", "vdot"]) asked(quantity, n);
     } else if (q.kind === "gravity" || q.kind === "mass-matrix") {
       keys.add(q.kind === "gravity" ? "gravity" : "mass");
       // τ at rest is g(q), and τ with q̈ a unit vector less g(q) a column of M(q) (Craig (6.59)):

@@ -148,7 +148,9 @@ export default {
     });
     root.addEventListener("change", (e) => {
       if (e.target.dataset.part === "student-id") {
-        ctx.local.studentId = e.target.value.trim();
+        const id = e.target.value.trim();
+        if (id !== (ctx.local.studentId ?? "") && ctx.local.desc?.variants) reopenAtState(root, ctx);
+        ctx.local.studentId = id;
         keep(ctx.local);
         applyVariant(ctx).catch((err) => console.error(err));
       }
@@ -328,6 +330,22 @@ function symbolsOf(text) {
   }
 }
 
+/**
+ * Items at the state checked right at another ID's variant are open again (a
+ * new ID is another state); their answers stay, to check again.
+ */
+function reopenAtState(root, ctx) {
+  const { local } = ctx;
+  local.items.forEach((item, k) => {
+    const asked = local.desc.items[k];
+    if (item.status !== "right" || isSymbolic(asked, local.desc) || asked.quantity.kind === "ik") return;
+    item.status = "open";
+    item.report = "";
+    const report = root.querySelector(`li[data-item="${k}"] [data-part="report"]`);
+    if (report) report.innerHTML = "";
+  });
+}
+
 /** The student's hand-in: every answer as typed (checked or not), each item's outcome, their name and ID, the time. */
 function handIn(root, ctx, ex) {
   const local = progress(ctx);
@@ -335,7 +353,8 @@ function handIn(root, ctx, ex) {
   const items = local.items.map((i) => ({
     answer: i.form?.text ?? "", units: i.form?.units ?? "", theta: i.form?.theta ?? "",
     ...symbolsOf(i.form?.symbols),
-    ...(i.form ? effortOptions(i.form.efforts ?? "") : {}), outcome: i.status,
+    // A form kept from before the kit offered torque units: the exercise's own.
+    ...(i.form?.efforts === undefined ? {} : effortOptions(i.form.efforts)), outcome: i.status,
   }));
   return ex.handIn(local.student, local.studentId ?? "", new Date().toISOString(), items);
 }

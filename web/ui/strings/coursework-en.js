@@ -85,6 +85,7 @@ const en = {
   "exercise.gradebookCsv": "The gradebook, CSV",
   "exercise.graded": ({ n, flagged, ms }) => `${n} hand-ins re-graded in ${ms} ms; ${flagged} flagged.`,
   "exercise.score": "Score",
+  "exercise.notGraded": ({ problem }) => `not graded: ${problem}`,
   "exercise.flags": "Flags",
   "exercise.mark.right": "right",
   "exercise.mark.wrong": "wrong",

@@ -84,6 +84,7 @@ const zh = {
   "exercise.gradebookCsv": "成绩册，CSV",
   "exercise.graded": ({ n, flagged, ms }) => `已在 ${ms} 毫秒内重新批改 ${n} 份作业；${flagged} 份被标记。`,
   "exercise.score": "得分",
+  "exercise.notGraded": ({ problem }) => `未批改：${problem}`,
   "exercise.flags": "标记",
   "exercise.mark.right": "正确",
   "exercise.mark.wrong": "错误",
