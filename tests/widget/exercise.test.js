@@ -9,8 +9,9 @@ import assert from "node:assert/strict";
 
 import { BACKENDS, launch } from "../page/browser.js";
 import { serveWidget } from "./server.js";
-import { ART, open, reveal, widgetShot } from "./helpers.js";
+import { ART, open, reveal, settle, widgetShot } from "./helpers.js";
 import { assertAxeClean } from "../page/checks.js";
+import { findLeaks } from "../page/leaks.js";
 
 const WEB = new URL("../../web/", import.meta.url).pathname;
 
@@ -27,6 +28,24 @@ const EXERCISE = codeOf({
   ],
 });
 
+/** Every kind at the state (and the IK branches), in a widget: what the student's page must hide. */
+const EVERY = {
+  title: "Every kind", arm: "littlera", state: STATE, options: { units: "mm", torque: "N m", force: "N" },
+  items: [
+    { quantity: { kind: "link-transform", joint: 3 }, symbolic: false },
+    { quantity: { kind: "transform", from: 0, to: 5 }, symbolic: false },
+    { quantity: { kind: "transform", from: 1, to: "tool", part: "position" }, symbolic: false },
+    { quantity: { kind: "jacobian" }, symbolic: false },
+    { quantity: { kind: "rne", quantity: "omegadot", link: 3 }, symbolic: false },
+    { quantity: { kind: "rne", quantity: "F", link: 2 }, symbolic: false },
+    { quantity: { kind: "rne", quantity: "n", link: 4 }, symbolic: false },
+    { quantity: { kind: "tau" }, symbolic: false },
+    { quantity: { kind: "gravity" }, symbolic: false },
+    { quantity: { kind: "mass-matrix" }, symbolic: false },
+    { quantity: { kind: "ik", target: { mode: "position", position: [0.2, 0.05, 0.1] } } },
+  ],
+};
+
 const DOC_T34 = String.raw`\begin{pmatrix} s\theta_4 & c\theta_4 & 0 & 95 \\ c\theta_4 & -s\theta_4 & 0 & 0 \\ 0 & 0 & 1 & 0 \\ 0 & 0 & 0 & 1 \end{pmatrix}`;
 const RIGHT_T34 = DOC_T34.replace("0 & 0 & 1 & 0", "0 & 0 & -1 & 0");
 const DOC_PSI2 = String.raw`\begin{pmatrix} \psi_1(S_2 + C_2 \cdot \omega_2) \\ \psi_1(C_2 - S_2 \cdot \omega_2) \\ \psi_2 \end{pmatrix}`;
@@ -35,6 +54,7 @@ const PAGE = `<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><link r
   <title>An exercise in a widget</title><script type="module" src="/widget/littlera-widget.js"></script></head>
   <body><main><h1>An exercise</h1>
   <littlera-arm id="ex" exercise="${EXERCISE}" view="rne" step="7" controls="all" height="300"></littlera-arm>
+  <littlera-arm id="every" exercise="${codeOf(EVERY)}" view="rne" step="1" controls="all" height="300"></littlera-arm>
   </main></body></html>`;
 
 /** The (row, col) of every entry a report marks other than right. */
@@ -125,6 +145,29 @@ for (const backend of BACKENDS) {
         document.querySelector("#ex").shadowRoot.querySelector('[data-part="summary-text"]').value));
       await widgetShot(page, "#ex", `widget-exercise-${backend}.png`);
       await assertAxeClean(page, `the exercise widget (${backend})`);
+      assert.deepEqual(errors, []);
+      await page.close();
+    });
+
+    test("every item kind taken in a widget: no hidden value in its text, fields or 3D labels at any step, no kit's value in a check", async () => {
+      const { page, errors } = await open(browser, `${server.url}/exercise.html`);
+      const ready = await reveal(page, "#every");
+      assert.ok(!ready.error, ready.error);
+      const el = page.locator("#every");
+      const items = el.locator("li.exercise-item");
+      assert.equal(await items.count(), EVERY.items.length);
+      for (let step = 1; step <= 10; step++) {
+        await el.evaluate((e, st) => e.setAttribute("step", String(st)), step);
+        await settle(page, "#every");
+        assert.deepEqual(await page.evaluate(findLeaks, { desc: EVERY, widget: "#every" }), [], `step ${step}`);
+      }
+      for (let k = 0; k < EVERY.items.length; k++) {
+        const item = items.nth(k);
+        assert.equal(await checkItem(item, EVERY.items[k].quantity.kind === "ik" ? "9, 9, 9, 9, 9" : "0"), "false", `item ${k + 1}`);
+        assert.equal(await item.locator(".values").count(), 0, `item ${k + 1}: the kit's value printed`);
+      }
+      assert.deepEqual(await page.evaluate(findLeaks, { desc: EVERY, widget: "#every" }), [], "after the checks");
+      await widgetShot(page, "#every", `widget-exercise-every-kind-${backend}.png`);
       assert.deepEqual(errors, []);
       await page.close();
     });
