@@ -154,6 +154,18 @@ for (const backend of BACKENDS) {
       const expectedState = await teacher.evaluate(() => window.littlera.state);
       assert.deepEqual(description.state.q, expectedState.q);
       assert.ok(!/value|expected|answer/i.test(JSON.stringify(description)), JSON.stringify(description));
+      // The handout: the title, the arm's D-H table, the state and the items, on a page of its own.
+      const [handout] = await Promise.all([teacher.waitForEvent("popup"), compose.locator('[data-action="handout"]').click()]);
+      await handout.waitForLoadState();
+      assert.equal(await handout.locator('[data-part="handout-title"]').textContent(), "The wrist, and the forces at joint 4");
+      assert.equal(await handout.locator('[data-part="handout-dh"] tbody tr').count(), 5);
+      assert.match(await handout.locator('[data-part="handout-dh"] tbody tr').nth(3).textContent(), /α₃ = −180\.0°.*a₃ = 95\.0 mm.*θ₄ = q₄ − 90\.0°.*d₄ = 0\.0 mm/);
+      assert.match(await handout.locator('[data-part="handout-state"]').textContent(), /q = \(20\.0°, 60\.0°, −40\.0°, 30\.0°, 45\.0°\), q̇ = \(30\.0 °\/s/);
+      assert.equal(await handout.locator('[data-part="handout-units"]').textContent(), "Answers: lengths in m, torques in N·m (forces in N).");
+      assert.deepEqual(await handout.locator('[data-part="handout-items"] li').allTextContents(),
+        ["³₄T, symbolically", "⁴f₄ at this state, in N", "τ, at the exercise's state"]);
+      await handout.screenshot({ path: `${ART}coursework-handout-${backend}.png` });
+      await handout.close();
       await compose.screenshot({ path: `${ART}coursework-compose-${backend}.png` });
 
       // ---- the student
@@ -169,6 +181,7 @@ for (const backend of BACKENDS) {
       assert.ok(await page.evaluate(() => document.querySelector("#panel-exercise").getBoundingClientRect().top < 50), "scrolled to the exercise");
       assert.equal(await page.evaluate(() => window.littlera.state.exercise), state.exercise);
       const items = page.locator("#exercise-body li.exercise-item");
+      await items.nth(2).waitFor();
       assert.equal(await items.count(), 3);
       const item = (k) => items.nth(k);
 
@@ -318,6 +331,8 @@ for (const backend of BACKENDS) {
         const { page, errors } = await openPage(browser, link);
         const items = page.locator("#exercise-body li.exercise-item");
         const n = [structural, newtonEuler][k].length;
+        // The exercise's panel code arrives after the first frame: wait for its items.
+        await items.nth(n - 1).waitFor();
         assert.equal(await items.count(), n);
         // The state, stated with its units.
         assert.match(await page.locator('#exercise-body [data-part="exercise-state"]').textContent(),

@@ -95,6 +95,7 @@ for (const backend of BACKENDS) {
       assert.deepEqual([...state.hidden].sort(), ["f:3", "f:4", "n:1", "n:2", "n:3", "n:4", "n:5",
         "tau:1", "tau:2", "tau:3", "tau:4", "tau:5"]);
       const items = el.locator("li.exercise-item");
+      await items.nth(2).waitFor();
       assert.equal(await items.count(), 3);
       assert.match(await items.nth(0).locator('[data-part="item-title"]').textContent(), /³₄T, symbolically/);
       // Hidden in the readout (τ) and the panel (⁴f₄'s terms), and in the 3D labels.
@@ -155,9 +156,11 @@ for (const backend of BACKENDS) {
       assert.ok(!ready.error, ready.error);
       const el = page.locator("#every");
       const items = el.locator("li.exercise-item");
+      await items.nth(EVERY.items.length - 1).waitFor();
       assert.equal(await items.count(), EVERY.items.length);
       for (let step = 1; step <= 10; step++) {
         await el.evaluate((e, st) => e.setAttribute("step", String(st)), step);
+        await el.scrollIntoViewIfNeeded(); // a widget draws while on screen
         await settle(page, "#every");
         assert.deepEqual(await page.evaluate(findLeaks, { desc: EVERY, widget: "#every" }), [], `step ${step}`);
       }
@@ -179,6 +182,7 @@ for (const backend of BACKENDS) {
       const ready = await reveal(page, sel);
       assert.ok(!ready.error, ready.error);
       const items = page.locator(`${sel} li.exercise-item`);
+      await items.nth(2).waitFor(); // the exercise's panel code arrives after the first frame
       assert.equal(await items.count(), 3);
       assert.equal(await checkItem(items.nth(0), DOC_T34), "false", "mm, the exercise's unit");
       assert.deepEqual(await flagged(items.nth(0)), [[3, 3]]);

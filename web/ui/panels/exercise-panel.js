@@ -26,6 +26,7 @@ import { EFFORTS, answerForm, effortOptions, effortsOf, errorHtml, fillForm, par
 import { decodeExercise, hiddenOf, isSymbolic, itemTitle, maskAnswers, quantityTitle } from "./exercise-items.js";
 import { stepGroup } from "./rne.js";
 import { classAction, classHtml, download, readHandInFiles } from "./exercise-class.js";
+import { handoutHtml } from "./exercise-handout.js";
 
 const KINDS = ["link-transform", "transform", "jacobian", "rne", "tau", "gravity", "mass-matrix", "ik"];
 const RNE = ["omega", "v", "vc", "omegadot", "vdot", "vcdot", "F", "N", "f", "n", "tau"];
@@ -457,6 +458,8 @@ async function act(root, ctx, b) {
       key = "header.pressCopy";
     }
     root.querySelector('[data-part="copy-status"]').textContent = ctx.t(key);
+  } else if (action === "handout") {
+    printHandout(root, ctx);
   } else if (action === "state-from-page") {
     const { q, qd, qdd } = ctx.state;
     fillState(root, ctx, { q, qd, qdd });
@@ -528,7 +531,8 @@ function buildCompose(root, ctx) {
     <ol class="compose-items" data-part="compose-items"></ol>
     <div class="row"><label><span>${esc(t("exercise.base"))}</span> <input type="url" data-part="compose-base" size="36"
       value="${esc(location.href.split("#")[0])}" spellcheck="false"></label></div>
-    <div class="row"><button type="button" data-action="make-link">${esc(t("exercise.makeLink"))}</button></div>
+    <div class="row"><button type="button" data-action="make-link">${esc(t("exercise.makeLink"))}</button>
+      <button type="button" data-action="handout">${esc(t("exercise.handout"))}</button></div>
     <p class="status" data-part="compose-status" role="status"></p>
     <div class="row" data-part="link-row" hidden>
       <input type="text" readonly data-part="exercise-link" size="40" aria-label="${esc(t("exercise.linkLabel"))}">
@@ -672,6 +676,25 @@ function description(root, ctx) {
     };
   }
   return desc;
+}
+
+/** The draft as a printable page, in a window of its own (the browser's print dialog makes the PDF). */
+function printHandout(root, ctx) {
+  const status = root.querySelector('[data-part="compose-status"]');
+  try {
+    if (!ctx.local.draft.items.length) throw new Error(ctx.t("exercise.noItems"));
+    const desc = description(root, ctx);
+    const line = desc.state ? ctx.t("exercise.state", { state: stateText(ctx, desc.state) }) : "";
+    const w = window.open("", "_blank");
+    if (!w) throw new Error(ctx.t("exercise.popupBlocked"));
+    w.document.write(handoutHtml(ctx, desc, line));
+    w.document.close();
+    w.focus();
+    w.print();
+  } catch (e) {
+    status.className = "status bad";
+    status.textContent = e?.message || String(e);
+  }
 }
 
 /** The link of the draft: the page's address with #exercise=... */
