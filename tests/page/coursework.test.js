@@ -455,6 +455,13 @@ for (const backend of BACKENDS) {
       await bo.locator('#exercise-body [data-part="student"]').fill("Chen, Bo");
       const [boDl] = await Promise.all([bo.waitForEvent("download"), bo.locator('#exercise-body [data-action="download-hand-in"]').click()]);
       const boHandIn = readFileSync(await boDl.path()); // read before the page closes (its downloads go with it)
+      // Copied, the same hand-in as the file, on one line (to paste into an LMS); the code is the same.
+      await bo.context().grantPermissions(["clipboard-read", "clipboard-write"]);
+      await bo.locator('#exercise-body [data-action="copy-hand-in"]').click();
+      await bo.waitForFunction(() => /copied/.test(document.querySelector('#exercise-body [data-part="copy-status"]').textContent));
+      const copied = JSON.parse(await bo.evaluate(() => navigator.clipboard.readText()));
+      const saved = JSON.parse(boHandIn.toString());
+      assert.deepEqual({ ...copied, time: "" }, { ...saved, time: "" });
       assert.deepEqual(boErrors, []);
       await bo.close();
 

@@ -228,6 +228,7 @@ function buildStudent(root, ctx) {
         ${local.desc.variants ? "" : idField}</div>
       <div class="row"><button type="button" data-action="copy-summary">${esc(t("exercise.copySummary"))}</button>
         <button type="button" data-action="download-hand-in">${esc(t("exercise.downloadHandIn"))}</button>
+        <button type="button" data-action="copy-hand-in">${esc(t("exercise.copyHandIn"))}</button>
         <span role="status" data-part="copy-status"></span></div>
       <p class="hint">${esc(t("exercise.handInIntro"))}</p>
       <textarea readonly rows="5" data-part="summary-text" aria-label="${esc(t("exercise.summaryLabel"))}"></textarea>
@@ -445,6 +446,20 @@ async function act(root, ctx, b) {
     const h = handIn(root, ctx, ex);
     download(`${JSON.stringify(h, null, 1)}\n`, `hand-in-${(h.id || h.student || "exercise").replace(/[^\w.-]+/g, "_")}.json`, "application/json");
     root.querySelector('[data-part="copy-status"]').textContent = ctx.t("exercise.handInSaved");
+  } else if (action === "copy-hand-in") {
+    // The same JSON as the file, on one line: to paste into an LMS's answer box.
+    const { ex } = await exerciseOf(ctx.state.exercise);
+    const text = JSON.stringify(handIn(root, ctx, ex));
+    let key = "exercise.handInCopied";
+    try {
+      await navigator.clipboard.writeText(text);
+    } catch {
+      const field = root.querySelector('[data-part="summary-text"]');
+      field.value = text;
+      field.select();
+      key = "header.pressCopy";
+    }
+    root.querySelector('[data-part="copy-status"]').textContent = ctx.t(key);
   } else if (await classAction(root, ctx, action)) {
     // the class tools' (exercise-class.js)
   } else if (action === "copy-summary") {

@@ -63,6 +63,8 @@ const en = {
   "exercise.enterId": "Each student has their own state in this exercise: enter your student ID to get yours.",
   "exercise.studentId": "Your student ID",
   "exercise.downloadHandIn": "Download my hand-in",
+  "exercise.copyHandIn": "Copy my hand-in",
+  "exercise.handInCopied": "Hand-in copied: paste it where your instructor collects them (one line of JSON).",
   "exercise.handInSaved": "Hand-in saved (a .json file): send it to your instructor.",
   "exercise.handInIntro": "Your hand-in holds every answer as you typed it, checked or not, which items you revealed, your name, your ID and the time. " +
     "Your instructor checks the answers again; the code in the summary is no proof on its own.",

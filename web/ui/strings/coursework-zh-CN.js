@@ -63,6 +63,8 @@ const zh = {
   "exercise.enterId": "本练习中每个学生的状态各不相同：请输入学号，得到你自己的状态。",
   "exercise.studentId": "你的学号",
   "exercise.downloadHandIn": "下载我的作业",
+  "exercise.copyHandIn": "复制我的作业",
+  "exercise.handInCopied": "作业已复制：粘贴到老师收作业的地方（一行 JSON）。",
   "exercise.handInSaved": "作业已保存（.json 文件）：请交给老师。",
   "exercise.handInIntro": "作业包含你输入的每个答案（无论是否检查过）、你显示过答案的项、你的姓名、学号和时间。" +
     "老师会重新检查这些答案；小结中的验证码本身不能作为证明。",
