@@ -68,14 +68,15 @@ impl TorqueUnit {
     /// The unit an option names (`"N m"`, `"N·m"`, `"Nm"`, `"kg cm"`, ...).
     #[must_use]
     pub fn from_name(name: &str) -> Option<TorqueUnit> {
+        // The names of [`TorqueUnit::NAMES`], however spaced or dotted, and kgf·cm.
         let key = squeeze(name);
-        match key.as_str() {
-            "nm" => Some(TorqueUnit::NewtonMetre),
-            "nmm" => Some(TorqueUnit::NewtonMillimetre),
-            "kgcm" | "kgfcm" => Some(TorqueUnit::KilogramCentimetre),
-            "consistent" => Some(TorqueUnit::Consistent),
-            _ => None,
+        if key == "kgfcm" {
+            return Some(TorqueUnit::KilogramCentimetre);
         }
+        Self::NAMES
+            .iter()
+            .find(|(n, _)| squeeze(n) == key)
+            .map(|(_, u)| *u)
     }
 
     /// Its name as an option writes it.

@@ -239,8 +239,9 @@ impl Exercise {
         let outcome: Vec<Outcome> = items.iter().map(|i| i.outcome).collect();
         let code = self.code(&outcome, student)?;
         // Options the checker will read at grading, checked now, with their place.
+        let model = self.model()?;
         for (k, item) in items.iter().enumerate() {
-            self.options_with(&item.options, &self.model()?)
+            self.options_with(&item.options, &model)
                 .map_err(|e| format!("items[{k}].{e}"))?;
         }
         Ok(HandIn {

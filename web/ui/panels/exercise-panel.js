@@ -361,6 +361,24 @@ function handIn(root, ctx, ex) {
   return ex.handIn(local.student, local.studentId ?? "", new Date().toISOString(), items);
 }
 
+/**
+ * Copies `text` (the summary, a hand-in) and says so (`done`, a string key);
+ * where the clipboard is refused, it stands selected in the summary's field
+ * for the reader to copy.
+ */
+async function copyText(root, ctx, text, done) {
+  const field = root.querySelector('[data-part="summary-text"]');
+  let key = done;
+  try {
+    await navigator.clipboard.writeText(text);
+  } catch {
+    field.value = text;
+    field.select();
+    key = "header.pressCopy";
+  }
+  root.querySelector('[data-part="copy-status"]').textContent = ctx.t(key);
+}
+
 /** The summary and its code, once the extra package has the exercise. */
 async function updateSummary(root, ctx) {
   const local = progress(ctx);
@@ -449,30 +467,12 @@ async function act(root, ctx, b) {
   } else if (action === "copy-hand-in") {
     // The same JSON as the file, on one line: to paste into an LMS's answer box.
     const { ex } = await exerciseOf(ctx.state.exercise);
-    const text = JSON.stringify(handIn(root, ctx, ex));
-    let key = "exercise.handInCopied";
-    try {
-      await navigator.clipboard.writeText(text);
-    } catch {
-      const field = root.querySelector('[data-part="summary-text"]');
-      field.value = text;
-      field.select();
-      key = "header.pressCopy";
-    }
-    root.querySelector('[data-part="copy-status"]').textContent = ctx.t(key);
+    await copyText(root, ctx, JSON.stringify(handIn(root, ctx, ex)), "exercise.handInCopied");
   } else if (await classAction(root, ctx, action)) {
     // the class tools' (exercise-class.js)
   } else if (action === "copy-summary") {
-    const field = root.querySelector('[data-part="summary-text"]');
     await updateSummary(root, ctx);
-    let key = "exercise.copied";
-    try {
-      await navigator.clipboard.writeText(field.value);
-    } catch {
-      field.select();
-      key = "header.pressCopy";
-    }
-    root.querySelector('[data-part="copy-status"]').textContent = ctx.t(key);
+    await copyText(root, ctx, root.querySelector('[data-part="summary-text"]').value, "exercise.copied");
   } else if (action === "handout") {
     printHandout(root, ctx);
   } else if (action === "state-from-page") {
