@@ -3,8 +3,14 @@
 
 .PHONY: test test-native bench lint build test-wasm
 
-## Every test: the native core, the JavaScript API, the page and the widget in a browser.
-test: test-native test-lessons test-wasm test-browser test-widget
+## Every test: the native core, the lessons, the JavaScript API (wasm-bindgen-test
+## in Chromium, and Node), the page, the widget and the lessons' figures in a
+## browser. The packages are built once and every suite after uses them; at the end
+## (or at the first failure) scripts/timed.sh prints how long each suite took.
+## tests/README.md maps what you change to the suite that tests it.
+test:
+	scripts/timed.sh native:test-native lessons:test-lessons build:build-all \
+		wasm-bindgen-test:wasm-suites node:node-suites browser:browser-suites
 
 ## The core's tests, natively: unit, integration and doc tests.
 test-native:
@@ -56,23 +62,22 @@ build:
 	scripts/build-wasm.sh web/pkg-extra extra --no-default-features
 	scripts/build-wasm.sh --sizes $(WASM_PACKAGES)
 
-## The JavaScript API: in headless Chromium (wasm-bindgen-test, tests/wasm_api.rs with
-## the `simulate` feature, which takes `motion` along: trajectories and the simulation
-## too, tests/wasm_check.rs with the `check` feature: the answer checker,
-## tests/wasm_urdf.rs with the `urdf` feature: the URDF importer; scripts/wasm-test.sh
-## runs each, again if the browser has not begun it within a minute) and, as built by
-## `make build`, in Node: one call of each method (tests/node/smoke.mjs), JavaScript
-## exceptions at the boundary (exceptions.mjs, stack.mjs; guard.mjs on web/pkg-extra:
-## the guard on `Exercise` too) and a seeded-mutation fuzz test of 20,000 calls (fuzz.mjs; see
-## the README).
-NODE_TESTS = tests/node/smoke.mjs tests/node/exceptions.mjs tests/node/stack.mjs tests/node/fuzz.mjs
+## The JavaScript API: in headless Chromium (wasm-bindgen-test: tests/wasm_api.rs,
+## tests/wasm_check.rs and tests/wasm_urdf.rs, built once with the `simulate`,
+## `check` and `urdf` features; scripts/wasm-test.sh runs them, again if the browser
+## has not begun within a minute) and, as built by `make build`, in Node: every
+## tests/node/*.test.mjs on web/pkg, then on web/pkg-extra (one call of each
+## method, JavaScript exceptions at the boundary, the guard, and a seeded-mutation
+## fuzz test of a fixed 20,000 calls; see the README).
+.PHONY: wasm-suites node-suites
 test-wasm: build
+	$(MAKE) --no-print-directory wasm-suites node-suites
+wasm-suites:
 	scripts/setup.sh test
-	scripts/wasm-test.sh simulate wasm_api
-	scripts/wasm-test.sh check wasm_check
-	scripts/wasm-test.sh urdf wasm_urdf
-	node --test $(NODE_TESTS)
-	LITTLERA_PKG=web/pkg-extra node --test tests/node/guard.mjs tests/node/fuzz.mjs
+	scripts/wasm-test.sh simulate,check,urdf wasm_api wasm_check wasm_urdf
+node-suites:
+	node --test tests/node/
+	LITTLERA_PKG=web/pkg-extra node --test tests/node/
 
 # mdBook, pinned; installed with cargo into $(CARGO_HOME)/bin if missing or another version.
 MDBOOK_VERSION = 0.5.4
@@ -87,7 +92,7 @@ book:
 		cargo install mdbook --version $(MDBOOK_VERSION) --locked --no-default-features --features search
 	$(MDBOOK) build book
 
-.PHONY: serve test-browser test-widget
+.PHONY: serve test-browser test-page test-widget
 
 ## Builds the kit (and the mdBook sample the page links to) and serves the page,
 ## web/index.html, at http://127.0.0.1:8000/ (Python's server sends .wasm as
@@ -96,31 +101,36 @@ serve: build book
 	@echo "The kit's page: http://127.0.0.1:8000/"
 	python3 -m http.server 8000 --bind 127.0.0.1 --directory web
 
-## The page in a real browser (tests/page/): playwright-core from npm driving
-## Debian's Chromium, one browser per backend, on WebGPU (SwiftShader) and on WebGL2;
-## the checks it shares with the widget (tests/page/checks.js: no overflow, labels
-## apart, the focus ring, the theme, axe-core) at 1280x800 and 390x844. Screenshots
-## and the measured sizes and times go to test-artifacts/. Installs Chromium (Debian's
-## package) and npm if missing, a Chinese font (fonts-wqy-microhei) if the machine
-## has none (so the zh-CN screenshots show the text), and the npm packages of
-## package-lock.json.
-test-browser: build
-	@command -v npm >/dev/null && [ -x /usr/bin/chromium ] || \
-		{ apt-get update && apt-get install -y chromium npm; }
-	@fc-list :lang=zh family 2>/dev/null | grep -q . || \
-		{ apt-get update && apt-get install -y fonts-wqy-microhei; }
-	npm ci --no-audit --no-fund
-	node --test --test-concurrency=1 tests/page/
+.PHONY: build-all browser-setup browser-suites
 
-## The embeddable widget (tests/widget/): a page of 9 widgets (one wasm download,
-## all drawn once scrolled into view), the checks it shares with the page at both
-## sizes, attributes and the change event, the theme (mdBook's dark themes), the
-## widget served from another folder, a strict Content-Security-Policy, zh-CN, the
-## lessons and the mdBook sample, on WebGPU and WebGL2. Installs what test-browser does.
-test-widget: build book
+## What the suites after the native ones read: the packages and the mdBook sample.
+build-all: build book
+
+## Chromium (Debian's package) and npm if missing, a Chinese font
+## (fonts-wqy-microhei) if the machine has none (so the zh-CN screenshots show the
+## text), and the npm packages of package-lock.json.
+browser-setup:
 	@command -v npm >/dev/null && [ -x /usr/bin/chromium ] || \
 		{ apt-get update && apt-get install -y chromium npm; }
 	@fc-list :lang=zh family 2>/dev/null | grep -q . || \
 		{ apt-get update && apt-get install -y fonts-wqy-microhei; }
 	npm ci --no-audit --no-fund
-	node --test --test-concurrency=1 tests/widget/
+
+## The page, the widget and the lessons' figures in a real browser
+## (tests/browser/: page/, widget/, lessons/, sharing lib/): playwright-core from npm
+## driving Debian's Chromium, one browser per backend in each file, on WebGPU
+## (SwiftShader) and on WebGL2; two files at a time (a file waits on the GPU's
+## frames about half the time). Screenshots and the measured sizes and times go to
+## test-artifacts/. BROWSER_TESTS=tests/browser/page/ (a folder or a file) runs
+## fewer.
+BROWSER_TESTS ?= tests/browser/
+browser-suites: browser-setup
+	node --test --test-concurrency=2 $(BROWSER_TESTS)
+
+## The browser suites after `make build book`: all of them, the page's alone, the widget's alone.
+test-browser: build-all
+	$(MAKE) --no-print-directory browser-suites
+test-page: build
+	$(MAKE) --no-print-directory browser-suites BROWSER_TESTS=tests/browser/page/
+test-widget: build-all
+	$(MAKE) --no-print-directory browser-suites BROWSER_TESTS="tests/browser/widget/ tests/browser/lessons/"

@@ -421,7 +421,7 @@ fn main() {
             "soft": wall_push(&arm, reach, duration, wn, WALL_STIFFNESS),
             "stiff": wall_push(&arm, reach, duration, 2.0 * wn, WALL_STIFFNESS),
             // The kit's default wall, 1e4 N/m (not the panel's): an exercise's answer.
-            "hard_wall": wall_push(&arm, reach, duration, wn, littlera::simulation::spec::DEFAULT_WALL_STIFFNESS),
+            "hard_wall": wall_push(&arm, reach, duration, wn, littlera::simulation::wall::DEFAULT_WALL_STIFFNESS),
         },
     });
     println!("{}", serde_json::to_string_pretty(&out).expect("JSON"));

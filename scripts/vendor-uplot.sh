@@ -4,7 +4,7 @@
 # lazily: its minified build made an ES module (`export default uPlot`), its CSS
 # and its licence. The copy is committed, so `make serve` needs no npm; run this
 # after changing uPlot's version in package.json (`npm ci` first), and
-# tests/page/motion.test.js checks the copy is the installed version's.
+# tests/browser/page/motion.test.js checks the copy is the installed version's.
 set -eu
 cd "$(dirname "$0")/.."
 src=node_modules/uplot

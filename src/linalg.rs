@@ -5,7 +5,9 @@
 
 use glam::DMat3;
 
-use crate::model::MAX_DOF;
+/// The most joints a model may have (`model::MAX_DOF` hands it on): every
+/// fixed-size matrix and vector here is sized by it, so the hot paths need no heap.
+pub const MAX_DOF: usize = 12;
 
 /// Room for the largest square matrix the kit forms (a 12 x 12 mass matrix).
 pub const MAX_SQUARE: usize = MAX_DOF * MAX_DOF;

@@ -14,6 +14,8 @@
 use std::collections::HashSet;
 use std::fmt;
 
+use glam::DVec3;
+
 /// How many problems a message lists before it counts the rest.
 pub const LISTED: usize = 30;
 
@@ -137,6 +139,35 @@ pub fn quote(text: &str) -> String {
     match text.char_indices().nth(QUOTED) {
         Some((end, _)) => format!("{:?}...", &text[..end]),
         None => format!("{text:?}"),
+    }
+}
+
+// The checks of one value, each Err a "place: problem" message naming `what`: the
+// specs' numbers (a trajectory's, a simulation's, a controller's gains).
+
+/// A finite number > 0.
+pub fn positive(what: &str, x: f64) -> Result<(), String> {
+    if x.is_finite() && x > 0.0 {
+        Ok(())
+    } else {
+        Err(format!("{what}: must be a finite number > 0 (got {x})"))
+    }
+}
+
+/// A finite number >= 0.
+pub fn non_negative(what: &str, x: f64) -> Result<(), String> {
+    if x.is_finite() && x >= 0.0 {
+        Ok(())
+    } else {
+        Err(format!("{what}: must be a finite number >= 0 (got {x})"))
+    }
+}
+
+/// Three finite numbers.
+pub fn finite3(what: &str, v: DVec3) -> Result<(), String> {
+    match v.to_array().iter().position(|x| !x.is_finite()) {
+        Some(k) => Err(format!("{what}[{k}]: not a finite number ({})", v[k])),
+        None => Ok(()),
     }
 }
 

@@ -12,7 +12,7 @@
 //! - Every bad input throws a JavaScript `Error` whose message names the argument
 //!   and the problem, and the same `Robot` keeps working afterwards: arguments
 //!   whose reading throws (revoked Proxies, throwing getters), values out of their
-//!   physical range, overlong names. (tests/node/exceptions.mjs checks the same
+//!   physical range, overlong names. (tests/node/exceptions.test.mjs checks the same
 //!   through wasm-bindgen's JavaScript glue, with the memory and the stack pointer.)
 #![cfg(target_arch = "wasm32")]
 

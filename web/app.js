@@ -429,7 +429,7 @@ async function main() {
   page.viewSize = () => view?.size();
   page.mod = mod;
   // The Motion panel when it comes near the screen, or at once for a link with a
-  // motion: its module is not part of the first load (the budget of tests/page).
+  // motion: its module is not part of the first load (the budget of tests/browser/page).
   new IntersectionObserver((entries, o) => {
     if (entries.some((e) => e.isIntersecting)) {
       o.disconnect();

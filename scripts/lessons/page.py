@@ -79,7 +79,7 @@ class Page:
 
     def widget(self, en, zh, expect=None, **attrs):
         """A live figure. expect: what the figure must show, from the kit's numbers
-        (tests/widget/lessons.test.js reads it from data-expect and checks the widget)."""
+        (tests/browser/lessons/lessons.test.js reads it from data-expect and checks the widget)."""
         self.fig += 1
         a = {"model": "littlera", "units": "deg", "controls": "none", "height": "340"}
         a.update({k: str(v) for k, v in attrs.items()})

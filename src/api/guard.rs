@@ -57,7 +57,7 @@
 //! that stays taken and every later call of the module traps (`unreachable`).
 //! The last is rare: 200 runs down to the stack limit calling `ik` at every
 //! depth (some 2,000 calls abandoned inside the module) met it once, `fk` and
-//! `rne` never (tests/node/stack.mjs runs those). Preventing it would take a
+//! `rne` never (tests/node/stack.test.mjs runs those). Preventing it would take a
 //! probe of the JS stack before each call, and the cheapest found (a 200-deep JS
 //! recursion) cost microseconds per call and still missed calls whose code V8
 //! compiled on first use. Calling the kit with the JS stack nearly spent is the

@@ -30,8 +30,9 @@ use glam::{DAffine3, DMat3, DVec3};
 use crate::problems::Problems;
 use crate::transforms::{screw_x, screw_z};
 
-/// The most joints a model may have.
-pub const MAX_DOF: usize = 12;
+/// The most joints a model may have: the size of the kit's fixed-size scratch
+/// (defined with it, in `linalg`, so the bottom layer imports nothing above it).
+pub use crate::linalg::MAX_DOF;
 
 /// Which D-H convention a table uses (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

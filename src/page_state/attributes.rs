@@ -23,7 +23,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use super::{default_rate, from_display, numbers, MeshView, PageState, Theme, Toggles, Units};
+use super::{default_rate, joint_values, MeshView, PageState, Theme, Toggles, Units};
 use crate::model::Model;
 
 /// What a widget shows: its panel, its controls, its height. Attributes, like
@@ -174,7 +174,7 @@ pub fn apply(
         };
         let value = match v {
             None => Ok(default),
-            Some(t) => joints(t, state.units, model),
+            Some(t) => joint_values(t, state.units, model),
         };
         match value {
             Ok(mut v) => {
@@ -228,21 +228,4 @@ pub fn apply(
     }
     problems.extend(state.fit(model));
     problems
-}
-
-/// Joint values of an attribute, in `units`, as SI.
-pub(super) fn joints(text: &str, units: Units, model: &Model) -> Result<Vec<f64>, String> {
-    let v = numbers(text).ok_or("expected numbers separated by spaces")?;
-    if v.len() != model.dof() {
-        return Err(format!(
-            "{} entries but {} has {} joints",
-            v.len(),
-            model.name,
-            model.dof()
-        ));
-    }
-    Ok(v.iter()
-        .zip(&model.joints)
-        .map(|(&x, j)| from_display(x, j.kind, units))
-        .collect())
 }

@@ -24,15 +24,16 @@ pub mod control;
 mod js;
 pub mod link;
 pub mod motion;
+mod view_options;
 
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 use crate::ik::TargetMode;
 use crate::model::{JointType, Model};
-pub use crate::scene::{MeshView, Toggles, Units};
 pub use control::Control;
 pub use motion::Motion;
+pub use view_options::{number, MeshView, Toggles, Units};
 
 /// The page's languages.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -441,6 +442,24 @@ pub fn from_display(x: f64, kind: JointType, units: Units) -> f64 {
         (Units::MmDeg, JointType::Revolute) => x.to_radians(),
         (Units::MmDeg, JointType::Prismatic) => x / 1000.0,
     }
+}
+
+/// Joint values typed as numbers separated by spaces (an attribute's, a motion's
+/// ends), in `units`, as SI; one per joint of `model`.
+pub(super) fn joint_values(text: &str, units: Units, model: &Model) -> Result<Vec<f64>, String> {
+    let v = numbers(text).ok_or("expected numbers separated by spaces")?;
+    if v.len() != model.dof() {
+        return Err(format!(
+            "{} entries but {} has {} joints",
+            v.len(),
+            model.name,
+            model.dof()
+        ));
+    }
+    Ok(v.iter()
+        .zip(&model.joints)
+        .map(|(&x, j)| from_display(x, j.kind, units))
+        .collect())
 }
 
 /// Numbers separated by commas, spaces or semicolons (`"0 30 -45"`, `"1,2"`),

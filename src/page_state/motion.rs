@@ -165,7 +165,7 @@ pub fn from_attribute(text: &str, units: Units, model: &Model) -> Result<Motion,
         let duration = duration.trim();
         let duration = duration.strip_suffix('s').unwrap_or(duration).trim();
         let joints = |t: &str, key: &str| {
-            super::attributes::joints(t, units, model).map_err(|e| format!("{key}: {e}"))
+            super::joint_values(t, units, model).map_err(|e| format!("{key}: {e}"))
         };
         Motion {
             kind: kind.to_string(),
@@ -186,8 +186,6 @@ pub fn from_attribute(text: &str, units: Units, model: &Model) -> Result<Motion,
 mod tests {
     use super::*;
     use crate::model::presets;
-    use crate::page_state::attributes::{self, Changed, Figure};
-    use crate::page_state::link::{from_link, to_link};
     use crate::page_state::PageState;
 
     fn deg(v: &[f64]) -> Vec<f64> {
@@ -202,45 +200,6 @@ mod tests {
             duration: 2.0,
             time: 0.5,
             path: vec![0.1, 0.0, 0.2, 0.12, 0.01, 0.19],
-        }
-    }
-
-    #[test]
-    fn a_link_carries_the_motion_and_its_time_but_not_the_path() {
-        let arm = presets::littlera();
-        let mut s = PageState::new("littlera", &arm);
-        s.motion = Some(quintic());
-        let hash = to_link(&s, &arm, None).unwrap();
-        assert!(
-            hash.contains("&motion=quintic,2,0.5,0,0,0,0,0,0,60,-90,30,0"),
-            "{hash}"
-        );
-        let back = from_link(&hash, "littlera", &arm);
-        assert!(back.problems.is_empty(), "{:?}", back.problems);
-        let m = back.state.motion.unwrap();
-        assert_eq!((m.kind.as_str(), m.duration, m.time), ("quintic", 2.0, 0.5));
-        for (a, b) in m.to.iter().zip(&quintic().to) {
-            assert!((a - b).abs() < 1e-12);
-        }
-        assert!(m.path.is_empty(), "the panel plans the path again");
-    }
-
-    #[test]
-    fn a_bad_motion_in_a_link_is_ignored_whole_and_named() {
-        let arm = presets::littlera();
-        for (text, why) in [
-            ("jump,2,0,0,0,0,0,0,0,0,0,0,0", "motion.kind: \"jump\""),
-            ("quintic,2,0,0,0,0", "then 10 joint values"),
-            (
-                "quintic,0,0,0,0,0,0,0,0,0,0,0,0",
-                "motion.duration: expected",
-            ),
-            ("quintic,2,x,0,0,0,0,0,0,0,0,0,0", "expected a kind"),
-        ] {
-            let r = from_link(&format!("v=2&motion={text}"), "littlera", &arm);
-            assert!(r.state.motion.is_none(), "{text}");
-            let p = r.problems.join("\n");
-            assert!(p.contains("motion: ") && p.contains(why), "{text}: {p}");
         }
     }
 
@@ -300,47 +259,5 @@ mod tests {
             let e = from_attribute(text, Units::MmDeg, &arm).unwrap_err();
             assert!(e.contains(why), "{text}: {e}");
         }
-        // As an attribute: set, reported, removed.
-        let mut s = PageState::new("littlera", &arm);
-        let mut figure = Figure::default();
-        let attrs = |pairs: &[(&str, Option<&str>)]| -> Changed {
-            pairs
-                .iter()
-                .map(|(k, v)| ((*k).to_string(), v.map(str::to_string)))
-                .collect()
-        };
-        let p = attributes::apply(
-            &mut s,
-            &mut figure,
-            &attrs(&[("view", Some("motion")), ("motion", Some(words))]),
-            &arm,
-        );
-        assert!(p.is_empty(), "{p:?}");
-        assert_eq!(figure.view, "motion");
-        assert_eq!(s.motion.as_ref().map(|m| m.duration), Some(2.0));
-        let p = attributes::apply(&mut s, &mut figure, &attrs(&[("motion", Some("x"))]), &arm);
-        assert!(p[0].starts_with("motion: expected"), "{p:?}");
-        assert!(s.motion.is_some(), "the last good motion stays");
-        attributes::apply(&mut s, &mut figure, &attrs(&[("motion", None)]), &arm);
-        assert!(s.motion.is_none());
-    }
-
-    #[test]
-    fn the_view_draws_the_tool_path() {
-        let arm = presets::littlera();
-        let mut s = PageState::new("littlera", &arm);
-        let without = crate::scene::build(&arm, &s);
-        s.motion = Some(quintic());
-        let with = crate::scene::build(&arm, &s);
-        let path = crate::scene::palette::path();
-        let tube: Vec<_> = with.segments.iter().filter(|x| x.color == path).collect();
-        assert_eq!(tube.len(), 1, "one segment between the two points");
-        assert_eq!(tube[0].from.to_array(), [0.1, 0.0, 0.2]);
-        assert_eq!(
-            with.markers.len(),
-            without.markers.len() + 2,
-            "its two ends"
-        );
-        assert_eq!(with.segments.len(), without.segments.len() + 1);
     }
 }

@@ -457,3 +457,83 @@ fn the_mesh_view_travels_in_a_link_and_an_attribute() {
     assert!(problems[0].starts_with("meshes: "), "{problems:?}");
     assert_eq!(s.meshes, MeshView::Skeleton, "the last good value stays");
 }
+
+/// A quintic motion of LittleRA, with a sampled tool path of two points.
+fn quintic_motion() -> Motion {
+    let deg = |v: &[f64]| -> Vec<f64> { v.iter().map(|d| d.to_radians()).collect() };
+    Motion {
+        kind: "quintic".into(),
+        from: vec![0.0; 5],
+        to: deg(&[0.0, 60.0, -90.0, 30.0, 0.0]),
+        duration: 2.0,
+        time: 0.5,
+        path: vec![0.1, 0.0, 0.2, 0.12, 0.01, 0.19],
+    }
+}
+
+#[test]
+fn a_link_carries_the_motion_and_its_time_but_not_the_path() {
+    let arm = presets::littlera();
+    let mut s = PageState::new("littlera", &arm);
+    s.motion = Some(quintic_motion());
+    let hash = to_link(&s, &arm, None).unwrap();
+    assert!(
+        hash.contains("&motion=quintic,2,0.5,0,0,0,0,0,0,60,-90,30,0"),
+        "{hash}"
+    );
+    let back = from_link(&hash, "littlera", &arm);
+    assert!(back.problems.is_empty(), "{:?}", back.problems);
+    let m = back.state.motion.unwrap();
+    assert_eq!((m.kind.as_str(), m.duration, m.time), ("quintic", 2.0, 0.5));
+    for (a, b) in m.to.iter().zip(&quintic_motion().to) {
+        assert!((a - b).abs() < 1e-12);
+    }
+    assert!(m.path.is_empty(), "the panel plans the path again");
+}
+
+#[test]
+fn a_bad_motion_in_a_link_is_ignored_whole_and_named() {
+    let arm = presets::littlera();
+    for (text, why) in [
+        ("jump,2,0,0,0,0,0,0,0,0,0,0,0", "motion.kind: \"jump\""),
+        ("quintic,2,0,0,0,0", "then 10 joint values"),
+        (
+            "quintic,0,0,0,0,0,0,0,0,0,0,0,0",
+            "motion.duration: expected",
+        ),
+        ("quintic,2,x,0,0,0,0,0,0,0,0,0,0", "expected a kind"),
+    ] {
+        let r = from_link(&format!("v=2&motion={text}"), "littlera", &arm);
+        assert!(r.state.motion.is_none(), "{text}");
+        let p = r.problems.join("\n");
+        assert!(p.contains("motion: ") && p.contains(why), "{text}: {p}");
+    }
+}
+
+#[test]
+fn a_motion_attribute_is_set_reported_and_removed() {
+    let arm = presets::littlera();
+    let words = "quintic 0 0 0 0 0 to 0 60 -90 30 0 in 2 s";
+    let mut s = PageState::new("littlera", &arm);
+    let mut figure = Figure::default();
+    let attrs = |pairs: &[(&str, Option<&str>)]| -> Changed {
+        pairs
+            .iter()
+            .map(|(k, v)| ((*k).to_string(), v.map(str::to_string)))
+            .collect()
+    };
+    let p = attributes::apply(
+        &mut s,
+        &mut figure,
+        &attrs(&[("view", Some("motion")), ("motion", Some(words))]),
+        &arm,
+    );
+    assert!(p.is_empty(), "{p:?}");
+    assert_eq!(figure.view, "motion");
+    assert_eq!(s.motion.as_ref().map(|m| m.duration), Some(2.0));
+    let p = attributes::apply(&mut s, &mut figure, &attrs(&[("motion", Some("x"))]), &arm);
+    assert!(p[0].starts_with("motion: expected"), "{p:?}");
+    assert!(s.motion.is_some(), "the last good motion stays");
+    attributes::apply(&mut s, &mut figure, &attrs(&[("motion", None)]), &arm);
+    assert!(s.motion.is_none());
+}

@@ -3,11 +3,12 @@
 //! [`Target`], so several views can share one device (issue 6's widgets).
 
 use crate::model::Model;
+use crate::page_state::MeshView;
 use crate::page_state::PageState;
 use crate::scene::camera::Camera;
 use crate::scene::mesh::Mesh;
 use crate::scene::visuals::{self, ArmMesh};
-use crate::scene::{self, MeshView, Scene};
+use crate::scene::{self, Scene};
 
 use super::gpu::{Gpu, GLOBALS_SIZE};
 use super::target::Target;

@@ -36,3 +36,36 @@ pub(super) fn path(motion: &Motion, sizes: &Sizes, scene: &mut Scene) {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::model::presets;
+    use crate::page_state::{Motion, PageState};
+    use crate::scene::{build, palette};
+
+    #[test]
+    fn the_view_draws_the_tool_path() {
+        let arm = presets::littlera();
+        let mut s = PageState::new("littlera", &arm);
+        let without = build(&arm, &s);
+        s.motion = Some(Motion {
+            kind: "quintic".into(),
+            from: vec![0.0; 5],
+            to: vec![0.0, 1.0, -1.5, 0.5, 0.0],
+            duration: 2.0,
+            time: 0.5,
+            path: vec![0.1, 0.0, 0.2, 0.12, 0.01, 0.19],
+        });
+        let with = build(&arm, &s);
+        let path = palette::path();
+        let tube: Vec<_> = with.segments.iter().filter(|x| x.color == path).collect();
+        assert_eq!(tube.len(), 1, "one segment between the two points");
+        assert_eq!(tube[0].from.to_array(), [0.1, 0.0, 0.2]);
+        assert_eq!(
+            with.markers.len(),
+            without.markers.len() + 2,
+            "its two ends"
+        );
+        assert_eq!(with.segments.len(), without.segments.len() + 1);
+    }
+}

@@ -9,8 +9,8 @@ use super::{
 use crate::ik::TargetMode;
 use crate::model::{Convention, JointType, Model};
 use crate::page_state::IkGoal;
+use crate::page_state::MeshView;
 use crate::page_state::PageState;
-use crate::scene::MeshView;
 use crate::transforms::from_roll_pitch_yaw;
 use crate::Data;
 

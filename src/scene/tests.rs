@@ -5,7 +5,7 @@ use super::mesh::{Mesh, Vertex};
 use super::*;
 use crate::dynamics::{rnea_breakdown, Pass, Quantity};
 use crate::model::presets::{littlera, preset};
-use crate::page_state::{IkGoal, PageState, Theme};
+use crate::page_state::{IkGoal, PageState, Theme, Toggles, Units};
 use crate::Data;
 
 const MM: f64 = 1e-3;

@@ -13,45 +13,6 @@ use glam::{DAffine3, DVec3};
 use super::mesh::Vertex;
 use super::Rgb;
 
-/// How the view draws an arm that came with meshes.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum MeshView {
-    /// The skeleton, with the meshes translucent over it.
-    #[default]
-    Both,
-    /// The meshes alone (opaque), without the links and joint axes of the skeleton.
-    Meshes,
-    /// The D-H skeleton alone.
-    Skeleton,
-}
-
-impl MeshView {
-    /// The names, as a link and the widget's `meshes` attribute write them.
-    pub const NAMES: [&'static str; 3] = ["both", "meshes", "skeleton"];
-
-    /// The name (`"both"`).
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        match self {
-            MeshView::Both => "both",
-            MeshView::Meshes => "meshes",
-            MeshView::Skeleton => "skeleton",
-        }
-    }
-
-    /// The view of a name, if it is one.
-    #[must_use]
-    pub fn named(name: &str) -> Option<Self> {
-        match name {
-            "both" => Some(MeshView::Both),
-            "meshes" => Some(MeshView::Meshes),
-            "skeleton" => Some(MeshView::Skeleton),
-            _ => None,
-        }
-    }
-}
-
 /// The most triangles the view keeps, over all of an arm's meshes: some 1.4
 /// million vertices placed again at each change of the joint values (a few ms).
 pub const MAX_TRIANGLES: usize = 400_000;
@@ -158,6 +119,7 @@ pub fn place(meshes: &[ArmMesh], frames: &[DAffine3], out: &mut Vec<Vertex>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::page_state::MeshView;
     use glam::DQuat;
 
     fn triangle(frame: usize, pose: DAffine3) -> ArmMesh {
@@ -235,10 +197,5 @@ mod tests {
             .contains("8 numbers for 9 positions"));
         m.normals.push(f32::NAN);
         assert!(m.check("m").unwrap_err().contains("not finite"));
-        assert_eq!(MeshView::named("meshes"), Some(MeshView::Meshes));
-        assert_eq!(MeshView::named("x"), None);
-        assert!(MeshView::NAMES
-            .iter()
-            .all(|n| MeshView::named(n).unwrap().name() == *n));
     }
 }

@@ -47,5 +47,6 @@ pub use control::{Controller, Gains, Hybrid, Impedance};
 pub use record::{Event, EventKind, Simulation};
 pub use reference::Reference;
 pub use run::simulate;
-pub use spec::{FrictionSpec, Integrator, Payload, Spec, StopsSpec, Wall};
+pub use spec::{FrictionSpec, Integrator, Payload, Spec, StopsSpec};
+pub use wall::Wall;
 pub use warnings::{Warning, WarningKind};

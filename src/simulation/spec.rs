@@ -9,7 +9,9 @@ use glam::DVec3;
 
 use super::control::Controller;
 use super::reference::Reference;
+use super::wall::Wall;
 use crate::model::Model;
+use crate::problems::{finite3, non_negative, positive};
 
 /// The most integration steps one run may take (a longer run would freeze a page).
 pub const MAX_STEPS: usize = 5_000_000;
@@ -91,40 +93,6 @@ pub struct Payload {
     pub mass: f64,
     /// Where it sits, in the tool frame, m (a point mass).
     pub com: DVec3,
-}
-
-/// A flat wall the tool can press on: the half-space behind the plane through
-/// `point` with outward normal `normal`, pushing the tool origin back with a
-/// spring and a damper (see [`super::wall`]).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Wall {
-    /// A point on the plane, base frame, m.
-    pub point: DVec3,
-    /// The plane's normal, pointing out of the wall into free space (any length
-    /// but zero; it is normalised).
-    pub normal: DVec3,
-    /// N/m, > 0.
-    pub stiffness: f64,
-    /// N s/m, >= 0.
-    pub damping: f64,
-}
-
-/// The wall's stiffness when a spec does not say, N/m.
-pub const DEFAULT_WALL_STIFFNESS: f64 = 1e4;
-/// The wall's damping when a spec does not say, N s/m.
-pub const DEFAULT_WALL_DAMPING: f64 = 20.0;
-
-impl Wall {
-    /// A wall through `point` facing `normal` with the default stiffness and damping.
-    #[must_use]
-    pub fn new(point: DVec3, normal: DVec3) -> Self {
-        Wall {
-            point,
-            normal,
-            stiffness: DEFAULT_WALL_STIFFNESS,
-            damping: DEFAULT_WALL_DAMPING,
-        }
-    }
 }
 
 /// Which joint friction the plant has.
@@ -372,31 +340,5 @@ impl Spec {
             }
         }
         self.controller.validate(model, self.wall.as_ref())
-    }
-}
-
-/// A finite number > 0.
-pub(crate) fn positive(what: &str, x: f64) -> Result<(), String> {
-    if x.is_finite() && x > 0.0 {
-        Ok(())
-    } else {
-        Err(format!("{what}: must be a finite number > 0 (got {x})"))
-    }
-}
-
-/// A finite number >= 0.
-pub(crate) fn non_negative(what: &str, x: f64) -> Result<(), String> {
-    if x.is_finite() && x >= 0.0 {
-        Ok(())
-    } else {
-        Err(format!("{what}: must be a finite number >= 0 (got {x})"))
-    }
-}
-
-/// Three finite numbers.
-pub(crate) fn finite3(what: &str, v: DVec3) -> Result<(), String> {
-    match v.to_array().iter().position(|x| !x.is_finite()) {
-        Some(k) => Err(format!("{what}[{k}]: not a finite number ({})", v[k])),
-        None => Ok(()),
     }
 }

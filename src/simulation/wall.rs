@@ -12,7 +12,39 @@
 
 use glam::DVec3;
 
-pub use super::spec::Wall;
+/// A flat wall the tool can press on: the half-space behind the plane through
+/// `point` with outward normal `normal`, pushing the tool origin back with a
+/// spring and a damper (see the module docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Wall {
+    /// A point on the plane, base frame, m.
+    pub point: DVec3,
+    /// The plane's normal, pointing out of the wall into free space (any length
+    /// but zero; it is normalised).
+    pub normal: DVec3,
+    /// N/m, > 0.
+    pub stiffness: f64,
+    /// N s/m, >= 0.
+    pub damping: f64,
+}
+
+/// The wall's stiffness when a spec does not say, N/m.
+pub const DEFAULT_WALL_STIFFNESS: f64 = 1e4;
+/// The wall's damping when a spec does not say, N s/m.
+pub const DEFAULT_WALL_DAMPING: f64 = 20.0;
+
+impl Wall {
+    /// A wall through `point` facing `normal` with the default stiffness and damping.
+    #[must_use]
+    pub fn new(point: DVec3, normal: DVec3) -> Self {
+        Wall {
+            point,
+            normal,
+            stiffness: DEFAULT_WALL_STIFFNESS,
+            damping: DEFAULT_WALL_DAMPING,
+        }
+    }
+}
 
 /// The wall's push on the tool.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -8,6 +8,7 @@ use glam::{DMat3, DVec3};
 
 use crate::ik::{Target, TargetMode};
 use crate::model::Model;
+use crate::problems::{finite3, positive};
 
 /// The most samples one trajectory may have (a bigger one would freeze a page).
 pub const MAX_SAMPLES: usize = 100_000;
@@ -385,23 +386,6 @@ impl Spec {
             }
         }
         Ok(())
-    }
-}
-
-/// A finite number > 0.
-fn positive(what: &str, x: f64) -> Result<(), String> {
-    if x.is_finite() && x > 0.0 {
-        Ok(())
-    } else {
-        Err(format!("{what}: must be a finite number > 0 (got {x})"))
-    }
-}
-
-/// Three finite numbers.
-fn finite3(what: &str, v: DVec3) -> Result<(), String> {
-    match v.to_array().iter().position(|x| !x.is_finite()) {
-        Some(k) => Err(format!("{what}[{k}]: not a finite number ({})", v[k])),
-        None => Ok(()),
     }
 }
 

@@ -14,7 +14,7 @@
 
 use glam::{DMat3, DVec3, Vec3};
 
-use super::mesh::{groups, IndexedMesh};
+use super::indexed::{groups, IndexedMesh};
 
 /// The finest grid tried: cells along the box's longest side.
 const FINEST: u32 = 4096;

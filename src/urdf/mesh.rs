@@ -20,6 +20,8 @@
 use glam::{DVec3, Vec3};
 
 use super::decimate::decimate;
+use super::indexed::groups;
+pub use super::indexed::IndexedMesh;
 use super::visuals::MeshFormat;
 
 /// The most triangles a mesh gives by default: see [`MeshOptions::max_triangles`].
@@ -30,13 +32,6 @@ pub const MAX_TRIANGLES: usize = 1_000_000;
 pub const MAX_SOURCE_TRIANGLES: usize = 10_000_000;
 /// Faces meeting at more than this angle (rad, 40 deg) keep separate normals.
 pub const CREASE_ANGLE: f64 = 40.0 * std::f64::consts::PI / 180.0;
-
-/// An indexed triangle mesh: positions and counter-clockwise triangles.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct IndexedMesh {
-    pub positions: Vec<Vec3>,
-    pub triangles: Vec<[u32; 3]>,
-}
 
 /// Triangles ready to draw: flat arrays, as the JavaScript API gives them.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -146,30 +141,6 @@ fn binary_stl_count(bytes: &[u8]) -> Option<usize> {
 fn miscounted_binary_stl(bytes: &[u8]) -> Option<usize> {
     let body = bytes.len().checked_sub(84)?;
     (body > 0 && body % 50 == 0 && std::str::from_utf8(bytes).is_err()).then_some(body / 50)
-}
-
-/// Groups equal keys: each key's group (numbered from 0 in the keys' order) and
-/// the number of groups. By sorting, not hashing: no hash table in the wasm, and
-/// faster for the hundreds of thousands of keys of a large mesh.
-pub(super) fn groups<K: Ord + Copy>(keys: &[K]) -> (Vec<u32>, usize) {
-    let mut order: Vec<u32> = (0..keys.len() as u32).collect();
-    order.sort_unstable_by_key(|&i| keys[i as usize]);
-    let mut group = vec![0u32; keys.len()];
-    let mut count = 0;
-    for (k, &i) in order.iter().enumerate() {
-        if k > 0 && keys[order[k - 1] as usize] != keys[i as usize] {
-            count += 1;
-        }
-        group[i as usize] = count;
-    }
-    (
-        group,
-        if keys.is_empty() {
-            0
-        } else {
-            count as usize + 1
-        },
-    )
 }
 
 /// Triangles given corner by corner (STL repeats each vertex for every triangle

@@ -25,6 +25,7 @@
 pub mod decimate;
 pub mod dh;
 pub mod explain;
+mod indexed;
 mod inertia;
 pub mod mesh;
 pub mod shapes;

@@ -196,7 +196,7 @@ fn set_points_walls_and_plain_arrays_work() {
     let tool = series(&run, "tool");
     let (force, x) = (DVec3::from_slice(&f[3 * (n - 1)..]), tool[3 * (n - 1)]);
     // At rest: the wall's k delta and the impedance's K e balance.
-    let k = littlera::simulation::spec::DEFAULT_WALL_STIFFNESS;
+    let k = littlera::simulation::wall::DEFAULT_WALL_STIFFNESS;
     assert!(
         (force.x + k * (x - 1.2)).abs() < 1e-3 * force.length(),
         "{force} at {x}"

@@ -3,6 +3,17 @@
 // kept in the panel's `local` (`local.playing`, `local.frame`), so a rebuilt
 // panel or a new plan stops the old loop.
 
+/**
+ * The sample nearest to time `time` s of a timeline `p` (a planned motion or a
+ * simulated run: `p.samples` instants `p.t`, evenly spaced from 0).
+ */
+export function sampleAt(p, time) {
+  const n = p.samples;
+  if (n < 2) return 0;
+  const last = p.t[n - 1];
+  return Math.max(0, Math.min(n - 1, Math.round((time / last) * (n - 1))));
+}
+
 /** Stops the loop of `local`, if one runs. */
 export function stop(local) {
   if (local.frame) cancelAnimationFrame(local.frame);

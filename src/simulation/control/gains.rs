@@ -71,17 +71,17 @@ impl Gains {
                 if let Some(kd) = kd {
                     non_negative("kd", kd)?;
                 }
-                super::super::spec::non_negative(&format!("{place}.damping"), *damping)
+                crate::problems::non_negative(&format!("{place}.damping"), *damping)
             }
             Gains::Frequency {
                 natural_frequency,
                 damping,
             } => {
-                super::super::spec::positive(
+                crate::problems::positive(
                     &format!("{place}.naturalFrequency"),
                     *natural_frequency,
                 )?;
-                super::super::spec::non_negative(&format!("{place}.damping"), *damping)
+                crate::problems::non_negative(&format!("{place}.damping"), *damping)
             }
         }
     }

@@ -20,11 +20,12 @@ use glam::DVec3;
 
 pub use gains::{Gains, DEFAULT_NATURAL_FREQUENCY};
 
-use super::spec::{finite3, non_negative, positive, Wall};
 use super::wall::Contact;
+use super::wall::Wall;
 use crate::dynamics::mass_and_bias;
 use crate::kinematics::{jacobian, tool_pose};
 use crate::model::{Model, MAX_DOF};
+use crate::problems::{finite3, non_negative, positive};
 use crate::Data;
 use hybrid::HybridLaw;
 use impedance::ImpedanceLaw;

@@ -21,7 +21,7 @@
 import { registerPanel } from "./index.js";
 import { esc, fmt, jointUnit, parseNumber, sig } from "../format.js";
 import { extraRobot } from "../extra.js";
-import { play, stop } from "../playback.js";
+import { play, sampleAt, stop } from "../playback.js";
 
 const CONTROLLERS = ["none", "pd", "pd-gravity", "computed-torque", "impedance"];
 const DEFAULT = { controller: "computed-torque", naturalFrequency: 20, damping: 1, payload: 0, wall: false, controlRate: 0, time: 0 };
@@ -89,9 +89,6 @@ function worst(series, n) {
 /** A number as shown: small ones (a tracking error of 1e-7) in powers of ten,
  * below 1e-12 (rounding) as 0. */
 const num = (x) => (Math.abs(x) < 1e-12 ? "0" : Math.abs(x) < 0.01 ? x.toExponential(2).replace("-", "−") : fmt(x, 3));
-
-/** The sample nearest time `t`. */
-const sampleAt = (run, t) => Math.max(0, Math.min(run.samples - 1, Math.round(t / OUTPUT_STEP)));
 
 /**
  * The state at time `time` of a run: the simulated arm's q, the reference's

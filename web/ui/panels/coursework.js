@@ -3,7 +3,7 @@
 // exercise when it is shown or an exercise is open. Their code (check-box.js,
 // check-form.js, exercise-panel.js, exercise-items.js) and their strings
 // (strings/coursework-*.js) stay out of the page's first load (its 300 KB gzip
-// budget, tests/page "measures"); the checker itself is the extra package's.
+// budget, tests/browser/page "measures"); the checker itself is the extra package's.
 
 import { registerPanel } from "./index.js";
 import { addStrings } from "../i18n.js";

@@ -5,7 +5,7 @@
 // legends that give the values at that instant, and the same numbers as a table.
 
 import { esc, fmt, jointUnit, sig, sub } from "../format.js";
-import { sampleAt } from "./motion.js";
+import { sampleAt } from "../playback.js";
 
 /** One colour per joint (Okabe-Ito, told apart with colour-blindness). */
 const COLORS = ["#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00", "#56b4e9", "#7f7f7f"];

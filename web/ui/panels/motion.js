@@ -17,7 +17,7 @@
 import { heading, registerPanel } from "./index.js";
 import { esc, fieldText, fmt, jointUnit, parseNumber, sig, sub } from "../format.js";
 import { extraRobot } from "../extra.js";
-import { play, stop } from "../playback.js";
+import { play, sampleAt, stop } from "../playback.js";
 
 const KINDS = ["quintic", "cubic", "lspb", "line"];
 /** Samples of a planned motion, both ends counted (the timeline's steps + 1). */
@@ -38,14 +38,6 @@ let models = 0;
 function keyOf(ctx, m) {
   if (!MODELS.has(ctx.model)) MODELS.set(ctx.model, ++models);
   return JSON.stringify([MODELS.get(ctx.model), m.kind, m.from, m.to, m.duration]);
-}
-
-/** The sample nearest to time `time` of plan `p`. */
-export function sampleAt(p, time) {
-  const n = p.samples;
-  if (n < 2) return 0;
-  const last = p.t[n - 1];
-  return Math.max(0, Math.min(n - 1, Math.round((time / last) * (n - 1))));
 }
 
 /** Row k of a samples × dof array. */

@@ -9,17 +9,15 @@
 
 import { after, before, describe, test } from "node:test";
 import assert from "node:assert/strict";
-import { mkdirSync, readFileSync } from "node:fs";
+import { readFileSync } from "node:fs";
 import { pathToFileURL } from "node:url";
 
-import { serve } from "./server.js";
-import { BACKENDS, launch, openPage } from "./browser.js";
-import { assertAxeClean, assertNoHorizontalOverflow } from "./checks.js";
-import { findLeaks } from "./leaks.js";
+import { serve } from "../lib/server.js";
+import { BACKENDS, launch, logicOnly, openPage } from "../lib/chromium.js";
+import { assertAxeClean, assertNoHorizontalOverflow } from "../lib/checks.js";
+import { findLeaks } from "../lib/leaks.js";
+import { ART, WEB } from "../lib/paths.js";
 
-const ART = new URL("../../test-artifacts/", import.meta.url).pathname;
-const WEB = new URL("../../web/", import.meta.url).pathname;
-mkdirSync(ART, { recursive: true });
 
 /** The right ³₄T of LittleRA in the document's reading (θ₄ the joint variable, its −90° offset inside), mm. */
 const RIGHT_T34 = String.raw`\begin{pmatrix} s\theta_4 & c\theta_4 & 0 & 95 \\ c\theta_4 & -s\theta_4 & 0 & 0 \\ 0 & 0 & -1 & 0 \\ 0 & 0 & 0 & 1 \end{pmatrix}`;
@@ -46,7 +44,7 @@ for (const backend of BACKENDS) {
     let server;
     let browser;
     before(async () => {
-      server = await serve(new URL("../../web/", import.meta.url).pathname);
+      server = await serve(WEB);
       browser = await launch(backend);
     });
     after(async () => {
@@ -54,7 +52,7 @@ for (const backend of BACKENDS) {
       await server?.close();
     });
 
-    test("the demonstration flags the document's ³₄T at (3,3) alone and its ⁴₅T at (1,4), (2,4), (3,4) alone", async () => {
+    test("the demonstration flags the document's ³₄T at (3,3) alone and its ⁴₅T at (1,4), (2,4), (3,4) alone", logicOnly(backend), async () => {
       const { page, errors } = await openPage(browser, `${server.url}index.html`);
       const box = page.locator("#kin-link-check");
       await box.locator(".check-box > summary").click();
@@ -283,7 +281,7 @@ for (const backend of BACKENDS) {
       await teacher.close();
     });
 
-    test("every item kind composed and taken: the page works, no check prints the kit's value, no open answer is on the page", async () => {
+    test("every item kind composed and taken: the page works, no check prints the kit's value, no open answer is on the page", logicOnly(backend), async () => {
       const { page: teacher, errors: teacherErrors } = await openPage(browser,
         `${server.url}index.html#v=2&model=littlera&q=20,60,-40,30,45&qd=30,-20,40,15,-25&qdd=60,40,-50,30,20&step=7`);
       await teacher.locator("#panel-exercise > summary").click();
@@ -376,7 +374,7 @@ for (const backend of BACKENDS) {
       }
     });
 
-    test("a class: variants from the roster and the ID, hand-ins downloaded, 60 re-graded into the gradebook", async (t) => {
+    test("a class: variants from the roster and the ID, hand-ins downloaded, 60 re-graded into the gradebook", logicOnly(backend), async (t) => {
       // ---- the instructor: τ at the state and ³₄T; each student's q within ±15°.
       const { page: teacher, errors: teacherErrors } = await openPage(browser,
         `${server.url}index.html#v=2&model=littlera&q=20,60,-40,30,45&qd=30,-20,40,15,-25&qdd=60,40,-50,30,20&step=7`);
@@ -528,7 +526,7 @@ for (const backend of BACKENDS) {
       await teacher.close();
     });
 
-    test("a damaged exercise link says so and leaves the page working", async () => {
+    test("a damaged exercise link says so and leaves the page working", logicOnly(backend), async () => {
       const { page, errors } = await openPage(browser, `${server.url}index.html#exercise=v1.bm90IGpzb24`);
       const message = await page.locator("#link-message").textContent();
       assert.match(message, /exercise link: damaged/);

@@ -1,5 +1,5 @@
-// The hidden-answer scan of the coursework tests (tests/page/coursework.test.js,
-// tests/widget/exercise.test.js): run in the browser by page.evaluate, so it is
+// The hidden-answer scan of the coursework tests (tests/browser/page/coursework.test.js,
+// tests/browser/widget/exercise.test.js): run in the browser by page.evaluate, so it is
 // one self-contained function.
 
 /**

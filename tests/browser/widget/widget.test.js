@@ -1,24 +1,23 @@
 // <littlera-arm> in a real browser: Debian's Chromium driven by Playwright, on
-// WebGPU (SwiftShader) and on WebGL2 (WebGPU off), as tests/page/ does. Pixels are
+// WebGPU (SwiftShader) and on WebGL2 (WebGPU off), as tests/browser/page/ does. Pixels are
 // counted in screenshots of each widget's 3D view with the HTML overlays hidden;
 // numbers are read from the widgets' shadow DOM and compared with the JS API.
 // Screenshots go to test-artifacts/widget-*.png, measurements to
 // test-artifacts/widget-perf-*.json.
 //
-//   node --test --test-concurrency=1 tests/widget/    (make test-widget builds first)
+//   node --test --test-concurrency=1 tests/browser/widget/    (make test-widget builds first)
 
 import { after, before, describe, test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync, writeFileSync } from "node:fs";
 import { gzipSync } from "node:zlib";
 
-import { serve } from "../page/server.js";
-import { BACKENDS, launch } from "../page/browser.js";
-import { serveWidget } from "./server.js";
-import { ART, armPixels, countDiff, open, reveal, settle, viewShot, widgetShot } from "./helpers.js";
-import { VIEWPORTS, assertAxeClean, assertFocusRing, assertLabelsApart, assertNoHorizontalOverflow, assertTheme, axeViolations } from "../page/checks.js";
+import { BACKENDS, launch, logicOnly } from "../lib/chromium.js";
+import { serve, serveWidget } from "../lib/server.js";
+import { armPixels, countDiff, open, reveal, settle, viewShot, widgetShot } from "../lib/widget.js";
+import { VIEWPORTS, assertAxeClean, assertFocusRing, assertLabelsApart, assertNoHorizontalOverflow, assertTheme, axeViolations } from "../lib/checks.js";
+import { ART, WEB } from "../lib/paths.js";
 
-const WEB = new URL("../../web/", import.meta.url).pathname;
 const DEMO = ["arm1", "arm2", "arm3", "arm4", "arm5", "arm6", "arm7", "arm8", "arm9"];
 /** A widget's 3D view counts as drawn with at least this share of arm pixels. */
 const MIN_ARM_SHARE = 0.004;
@@ -62,8 +61,6 @@ function manyWidgets(k, script) {
 }
 
 const perf = {};
-/** What axe-core finds in the lessons' and the book's own HTML, page by page. */
-const axeLessons = {};
 /** No test may hang the suite: each gets minutes, the lessons a few more. */
 const T = { timeout: 180_000 };
 
@@ -311,7 +308,7 @@ for (const backend of BACKENDS) {
       await page.close();
     });
 
-    test("`change` fires when a slider moves; setJoints and el.robot", T, async () => {
+    test("`change` fires when a slider moves; setJoints and el.robot", { ...T, ...logicOnly(backend) }, async () => {
       const { page, errors } = await open(browser, `${server.url}widget/demo.html`);
       await reveal(page, "#arm2");
       await page.evaluate(() => {
@@ -368,7 +365,7 @@ for (const backend of BACKENDS) {
       await page.close();
     });
 
-    test("the zh-CN widget speaks Chinese, the others English", T, async () => {
+    test("the zh-CN widget speaks Chinese, the others English", { ...T, ...logicOnly(backend) }, async () => {
       const { page, errors } = await open(browser, `${server.url}widget/demo.html`);
       await reveal(page, "#arm6");
       const zh = await shadowText(page, "#arm6");
@@ -388,7 +385,7 @@ for (const backend of BACKENDS) {
     });
 
     test("served from another path than the page, and a model by URL", T, async () => {
-      const { default: init, Robot } = await import("../../web/pkg/littlera.js");
+      const { default: init, Robot } = await import("../../../web/pkg/littlera.js");
       await init({ module_or_path: readFileSync(`${WEB}pkg/littlera_bg.wasm`) });
       const planar = Robot.preset("planar2r").toJson();
       const page1 = (src) => `<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><link rel="icon" href="data:,">
@@ -471,9 +468,12 @@ for (const backend of BACKENDS) {
       }
     });
 
-    test("the lessons in both languages and the mdBook sample: every widget draws, no errors", { timeout: 480_000 }, async () => {
-      const pages = ["01-dh-frames", "02-forward-kinematics", "03-newton-euler", "04-motion", "05-control"]
-        .flatMap((p) => ["en", "zh-CN"].map((l) => `lessons/${l}/${p}.html`))
+    // Every lesson's figures, in both languages, are tests/browser/lessons/ (on
+    // WebGPU, checked against their captions); here: the mdBook sample on both
+    // backends, and on WebGL2 two lessons (one in each language) with the numbers
+    // they tell the reader to check.
+    test("the mdBook sample, and on WebGL2 two lessons: every widget draws, no errors", { timeout: 480_000 }, async () => {
+      const pages = (backend === "webgl" ? ["lessons/zh-CN/02-forward-kinematics.html", "lessons/en/03-newton-euler.html"] : [])
         .concat(["book/introduction.html", "book/littlera.html"]);
       const counts = {};
       for (const path of pages) {
@@ -497,16 +497,12 @@ for (const backend of BACKENDS) {
         if (lang === "zh-CN") assert.match(text, /[\u4e00-\u9fff]/, `${path}: Chinese widget text`);
         else assert.doesNotMatch(text, /[\u4e00-\u9fff]/, `${path}: English widget text`);
         assert.deepEqual(unexpected(errors), [], `${path}: no console errors`);
-        // axe-core: the widgets in the lesson have no violation; what it finds in
-        // the lesson's own HTML (scripts/lessons/, the lessons' generator) is
-        // written to test-artifacts/axe-lessons.json (mdBook's own chrome aside).
+        // axe-core: the widgets in the mdBook sample have no violation (mdBook's
+        // own chrome aside; the lessons' are checked in tests/browser/lessons/).
         if (backend === "webgpu") {
-          const found = await axeViolations(page, path.startsWith("book/")
-            ? { exclude: ["#mdbook-sidebar", "#mdbook-sidebar-toggle-anchor", "#mdbook-sidebar-resize-handle", "#mdbook-menu-bar", "#mdbook-menu-bar-hover-placeholder", "#mdbook-search-wrapper", "#mdbook-help-container", ".nav-wrapper", ".nav-chapters", ".mobile-nav-chapters"] }
-            : {});
+          const found = await axeViolations(page, { exclude: ["#mdbook-sidebar", "#mdbook-sidebar-toggle-anchor", "#mdbook-sidebar-resize-handle", "#mdbook-menu-bar", "#mdbook-menu-bar-hover-placeholder", "#mdbook-search-wrapper", "#mdbook-help-container", ".nav-wrapper", ".nav-chapters", ".mobile-nav-chapters"] });
           const inWidgets = found.map((v) => ({ ...v, nodes: v.nodes.filter((n) => n.includes("littlera-arm")) })).filter((v) => v.nodes.length);
           assert.deepEqual(inWidgets.map((v) => `${v.id}: ${v.nodes.join("; ")}`), [], `${path}: axe-core in the widgets`);
-          axeLessons[path] = found.map((v) => `${v.id} (${v.impact}): ${v.help} at ${v.nodes.join("; ")}`);
         }
 
         // What the lessons tell the reader to check, checked.
@@ -542,7 +538,6 @@ for (const backend of BACKENDS) {
         await page.close();
       }
       perf[backend].lessonWidgets = counts;
-      if (backend === "webgpu") writeFileSync(`${ART}axe-lessons.json`, `${JSON.stringify(axeLessons, null, 2)}\n`);
     });
 
     if (backend === "webgl") {

@@ -37,3 +37,12 @@ export async function openPage(browser, url, { width = 1400, height = 1000, loca
 export async function framesAtLeast(page, n) {
   await page.waitForFunction((k) => (window.littlera.frames || 0) >= k, n);
 }
+
+/**
+ * Options for a test whose subject is the same on either backend (the panels'
+ * logic, the checker, the grading): it runs on WebGPU; on WebGL2 it is listed as
+ * skipped, saying why. Every test of what is drawn runs on both.
+ */
+export function logicOnly(backend) {
+  return backend === "webgpu" ? {} : { skip: "the same panels and API on either backend: run on WebGPU" };
+}

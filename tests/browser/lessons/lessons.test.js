@@ -10,23 +10,26 @@
 //   q5_circle  r mm: moving q5 swings the tool point on a circle of radius r
 //   solutions  n: the inverse kinematics lists n solutions
 //   at         [[step, quantity, value], ...]: the Newton-Euler step's total (SI)
-//   exercise   n: the widget shows an exercise of n items (tests/widget/exercise.test.js checks them)
+//   exercise   n: the widget shows an exercise of n items (tests/browser/widget/exercise.test.js checks them)
 //   control    { worst, contact, final_deg, touch }: once run (its Run button pressed,
 //              unless it ran by itself), the Control panel's status line gives the worst
 //              tracking error (rad) and the largest contact force (N) of the kit's run of
 //              the same spec; final_deg [joint, degrees]: the table's final error of that
 //              joint (0-based); touch (s): an event says the tool touches the wall then
 //
-//   node --test --test-concurrency=1 tests/widget/lessons.test.js   (make test-widget builds first)
+//   node --test --test-concurrency=1 tests/browser/lessons/lessons.test.js   (make test-widget builds first)
 
 import { after, before, describe, test } from "node:test";
 import assert from "node:assert/strict";
 
-import { serve } from "../page/server.js";
-import { launch } from "../page/browser.js";
-import { armPixels, open, reveal, settle, viewShot, widgetShot } from "./helpers.js";
+import { writeFileSync } from "node:fs";
 
-const WEB = new URL("../../web/", import.meta.url).pathname;
+import { serve } from "../lib/server.js";
+import { launch } from "../lib/chromium.js";
+import { axeViolations } from "../lib/checks.js";
+import { armPixels, open, reveal, settle, viewShot, widgetShot } from "../lib/widget.js";
+import { ART, WEB } from "../lib/paths.js";
+
 const LESSONS = ["01-dh-frames", "02-forward-kinematics", "03-newton-euler", "04-motion", "05-control"];
 const LANGS = ["en", "zh-CN"];
 const T = { timeout: 300_000 };
@@ -158,11 +161,14 @@ async function check(page, sel, expect, what) {
 describe("the lessons' figures", () => {
   let server;
   let browser;
+  /** What axe-core finds in each lesson's own HTML (scripts/lessons/, the generator). */
+  const axeLessons = {};
   before(async () => {
     server = await serve(WEB);
     browser = await launch("webgpu");
   });
   after(async () => {
+    writeFileSync(`${ART}axe-lessons.json`, `${JSON.stringify(axeLessons, null, 2)}\n`);
     await browser?.close();
     await server?.close();
   });
@@ -194,6 +200,16 @@ describe("the lessons' figures", () => {
           await widgetShot(page, sel, `lessons-${lang}-${lesson}-fig-${k + 1}.png`);
           if (!fig.expect.control) await check(page, sel, fig.expect, what);
         }
+        // The widgets speak the lesson's language.
+        const text = await page.locator(`#${figures[0].id} littlera-arm`).evaluate((e) => e.shadowRoot.textContent);
+        if (lang === "zh-CN") assert.match(text, /[\u4e00-\u9fff]/, `${lang}/${lesson}: Chinese widget text`);
+        else assert.doesNotMatch(text, /[\u4e00-\u9fff]/, `${lang}/${lesson}: English widget text`);
+        // axe-core: no violation inside a widget; what it finds in the lesson's own
+        // HTML is written to test-artifacts/axe-lessons.json.
+        const found = await axeViolations(page, {});
+        const inWidgets = found.map((v) => ({ ...v, nodes: v.nodes.filter((n) => n.includes("littlera-arm")) })).filter((v) => v.nodes.length);
+        assert.deepEqual(inWidgets.map((v) => `${v.id}: ${v.nodes.join("; ")}`), [], `${lang}/${lesson}: axe-core in the widgets`);
+        axeLessons[`lessons/${lang}/${lesson}.html`] = found.map((v) => `${v.id} (${v.impact}): ${v.help} at ${v.nodes.join("; ")}`);
         assert.deepEqual(errors, [], `${lang}/${lesson}: no console errors`);
         await page.close();
       });

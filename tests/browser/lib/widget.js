@@ -3,11 +3,8 @@
 // widget's 3D view with the HTML overlays hidden (so the pixels counted are the
 // GPU's), and the pixel tests.
 
-import { mkdirSync } from "node:fs";
-import { decodePng, countUnlike, countDiff } from "../page/png.js";
-
-export const ART = new URL("../../test-artifacts/", import.meta.url).pathname;
-mkdirSync(ART, { recursive: true });
+import { decodePng, countUnlike, countDiff } from "./png.js";
+import { ART } from "./paths.js";
 
 /** The view's clear colour, sRGB #f4f6fa (the same pixels on WebGPU and WebGL2). */
 export const BACKGROUND = [244, 246, 250];

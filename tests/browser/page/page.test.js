@@ -7,17 +7,16 @@
 
 import { after, before, describe, test } from "node:test";
 import assert from "node:assert/strict";
-import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
+import { readFileSync, writeFileSync } from "node:fs";
 import { gzipSync } from "node:zlib";
 
-import { serve } from "./server.js";
-import { BACKENDS, launch, openPage, framesAtLeast } from "./browser.js";
-import { decodePng, countUnlike, countDiff } from "./png.js";
-import { VIEWPORTS, assertAxeClean, assertFocusRing, assertLabelsApart, assertNoHorizontalOverflow, assertTheme } from "./checks.js";
-import { canvasShot, settle, stableShot } from "./shots.js";
+import { serve } from "../lib/server.js";
+import { BACKENDS, framesAtLeast, launch, logicOnly, openPage } from "../lib/chromium.js";
+import { decodePng, countUnlike, countDiff } from "../lib/png.js";
+import { VIEWPORTS, assertAxeClean, assertFocusRing, assertLabelsApart, assertNoHorizontalOverflow, assertTheme } from "../lib/checks.js";
+import { canvasShot, settle, stableShot } from "../lib/shots.js";
+import { ART, WEB } from "../lib/paths.js";
 
-const ART = new URL("../../test-artifacts/", import.meta.url).pathname;
-mkdirSync(ART, { recursive: true });
 const BACKGROUND = [244, 246, 250]; // the view's clear colour, sRGB #f4f6fa
 
 /** A moving state: every Newton-Euler vector is non-zero. */
@@ -36,7 +35,7 @@ for (const backend of BACKENDS) {
     let server;
     let browser;
     before(async () => {
-      server = await serve(new URL("../../web/", import.meta.url).pathname);
+      server = await serve(WEB);
       browser = await launch(backend);
     });
     after(async () => {
@@ -71,7 +70,7 @@ for (const backend of BACKENDS) {
       await page.close();
     });
 
-    test("the D-H table shows LittleRA's rows and the kinematics panel equals arm.fk", async () => {
+    test("the D-H table shows LittleRA's rows and the kinematics panel equals arm.fk", logicOnly(backend), async () => {
       const { page, errors } = await openPage(browser, `${server.url}#model=littlera&q=15,50,-35,25,40&joint=4`);
       const cell = (place) => page.locator(`[data-place="${place}"]`).inputValue();
       // LittleRA's modified D-H table, in degrees and millimetres (the document's).
@@ -205,7 +204,7 @@ for (const backend of BACKENDS) {
       await b.close();
     });
 
-    test("a bad cell shows the core's message there and keeps the last good model", async () => {
+    test("a bad cell shows the core's message there and keeps the last good model", logicOnly(backend), async () => {
       const { page, errors } = await openPage(browser, server.url);
       const alpha = page.locator('[data-place="joints[1].alpha"]');
       await alpha.fill("ninety");
@@ -242,7 +241,7 @@ for (const backend of BACKENDS) {
       await page.close();
     });
 
-    test("changing the convention asks: convert (the same arm, both tables) or keep the numbers (another arm)", async () => {
+    test("changing the convention asks: convert (the same arm, both tables) or keep the numbers (another arm)", logicOnly(backend), async () => {
       const { page, errors } = await openPage(browser, `${server.url}#model=littlera&q=0,0,0,0,0`);
       const convention = page.locator("#model-body [data-action=convention]");
       const ask = page.locator("#model-body [data-part=convention-ask]");
@@ -395,7 +394,7 @@ for (const backend of BACKENDS) {
       await page.close();
     });
 
-    test("the IK panel reaches a reachable pose and reports an unreachable one as such", async () => {
+    test("the IK panel reaches a reachable pose and reports an unreachable one as such", logicOnly(backend), async () => {
       const { page, errors } = await openPage(browser, `${server.url}#model=littlera&q=10,70,-50,30,20`);
       const tool = await page.evaluate(() => window.littlera.robot.fk(window.littlera.state.q).tool);
       // Reachable: the current tool pose, from zero.
@@ -417,7 +416,7 @@ for (const backend of BACKENDS) {
       await page.close();
     });
 
-    test("in Chinese (a zh-CN browser) the page's texts are Chinese, the numbers arm.fk's and arm.rne's; the switch goes back", async () => {
+    test("in Chinese (a zh-CN browser) the page's texts are Chinese, the numbers arm.fk's and arm.rne's; the switch goes back", logicOnly(backend), async () => {
       const url = `${server.url}#model=littlera&q=15,50,-35,25,40&qd=30,-20,40,15,-25&qdd=60,40,-50,30,20&joint=4&step=7`;
       const { page, errors } = await openPage(browser, url, { locale: "zh-CN" });
       await framesAtLeast(page, 1);
@@ -556,7 +555,7 @@ for (const backend of BACKENDS) {
       });
     }
 
-    test("links: compact for an edited arm, tampered or cut links said and never half-applied, the step from 1", async () => {
+    test("links: compact for an edited arm, tampered or cut links said and never half-applied, the step from 1", logicOnly(backend), async () => {
       const { page, errors } = await openPage(browser, `${server.url}#model=ur5e&q=0,-60,90,-30,90,0`);
       // An edited 6-joint arm: every mass changed, so the model must travel whole.
       const link = await page.evaluate(async () => {
@@ -760,7 +759,7 @@ for (const backend of BACKENDS) {
 
 describe("the page without WebGPU or WebGL", () => {
   test("shows why there is no view, and every panel still works", async () => {
-    const server = await serve(new URL("../../web/", import.meta.url).pathname);
+    const server = await serve(WEB);
     const browser = await launch("none");
     try {
       const { page } = await openPage(browser, `${server.url}#model=littlera&q=15,50,-35,25,40&step=3`);

@@ -7,8 +7,8 @@
 // same Robot keeps giving its reference answer, and the module's shadow stack
 // and memory do not move.
 //
-//   node --test tests/node/fuzz.mjs                  (20,000 calls)
-//   LITTLERA_FUZZ_CASES=1000000 LITTLERA_FUZZ_SECONDS=600 LITTLERA_FUZZ_SEED=7 node --test tests/node/fuzz.mjs
+//   node --test tests/node/fuzz.test.mjs                  (20,000 calls)
+//   LITTLERA_FUZZ_CASES=1000000 LITTLERA_FUZZ_SECONDS=600 LITTLERA_FUZZ_SEED=7 node --test tests/node/fuzz.test.mjs
 //
 // Every run makes the same calls, on any machine: the time (default 60 s) is
 // only a cap, and a run it stops says so. A finding fails with the seed and the

@@ -4,11 +4,11 @@
 // out inside the module) must leave the wasm shadow stack where it was, so the
 // module keeps working. The guard wraps `Robot` and, in a package with the
 // `check` feature (web/pkg-extra), `Exercise` when the module starts; `Viewer`
-// needs a canvas and a GPU, so the page's browser test covers it (tests/page).
+// needs a canvas and a GPU, so the page's browser test covers it (tests/browser/page).
 // Without the guard each such exception leaves some bytes of the stack behind,
 // and a few thousand kill the module.
 //
-//   LITTLERA_PKG=web/pkg-extra node --test tests/node/guard.mjs
+//   LITTLERA_PKG=web/pkg-extra node --test tests/node/guard.test.mjs
 
 import { test } from "node:test";
 import assert from "node:assert/strict";

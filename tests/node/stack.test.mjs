@@ -5,7 +5,7 @@
 // the guard, the first such call locked the Robot ("recursive use of an object
 // detected ...") and some 200 runs killed the module.
 //
-//   node --test tests/node/stack.mjs
+//   node --test tests/node/stack.test.mjs
 //
 // A separate file, so a process of its own: what remains possible (see the
 // guard's docs) cannot reach the other tests.

@@ -11,12 +11,12 @@ import { after, before, describe, test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 
-import { BACKENDS, launch, openPage } from "./browser.js";
-import { serveWidget } from "../widget/server.js";
-import { ART, armPixels, countDiff, reveal, settle, viewShot } from "../widget/helpers.js";
-import { decodePng } from "./png.js";
+import { BACKENDS, launch, openPage } from "../lib/chromium.js";
+import { serveWidget } from "../lib/server.js";
+import { armPixels, countDiff, reveal, settle, viewShot } from "../lib/widget.js";
+import { decodePng } from "../lib/png.js";
+import { ART, WEB } from "../lib/paths.js";
 
-const WEB = new URL("../../web/", import.meta.url).pathname;
 const TO_DEG = [0, 60, -90, 30, 0];
 const TO = TO_DEG.map((d) => (d * Math.PI) / 180);
 const LINK = "#model=littlera&motion=quintic,2,0,0,0,0,0,0,0,60,-90,30,0";
@@ -228,10 +228,10 @@ for (const backend of BACKENDS) {
 }
 
 test("the vendored uPlot is the version package.json pins", () => {
-  const pinned = JSON.parse(readFileSync(new URL("../../package.json", import.meta.url))).devDependencies.uplot;
-  const vendored = readFileSync(new URL("../../web/vendor/uplot/VERSION", import.meta.url), "utf8").trim();
+  const pinned = JSON.parse(readFileSync(new URL("../../../package.json", import.meta.url))).devDependencies.uplot;
+  const vendored = readFileSync(new URL("../../../web/vendor/uplot/VERSION", import.meta.url), "utf8").trim();
   assert.equal(vendored, pinned, "run scripts/vendor-uplot.sh after changing uPlot's version");
-  const installed = new URL("../../node_modules/uplot/dist/uPlot.iife.min.js", import.meta.url);
-  const copy = readFileSync(new URL("../../web/vendor/uplot/uPlot.js", import.meta.url), "utf8");
+  const installed = new URL("../../../node_modules/uplot/dist/uPlot.iife.min.js", import.meta.url);
+  const copy = readFileSync(new URL("../../../web/vendor/uplot/uPlot.js", import.meta.url), "utf8");
   assert.equal(copy, `${readFileSync(installed, "utf8")}\nexport default uPlot;\n`);
 });

@@ -6,7 +6,7 @@
 // move. Before the fix one such argument locked the Robot ("recursive use of an
 // object detected ...") and a thousand or two killed the module.
 //
-//   node --test tests/node/exceptions.mjs     (LITTLERA_PKG=dir to test another build)
+//   node --test tests/node/exceptions.test.mjs     (LITTLERA_PKG=dir to test another build)
 
 import { test } from "node:test";
 import assert from "node:assert/strict";

@@ -2,8 +2,8 @@
 // by the page's suites (page.test.js, control.test.js).
 
 import { countDiff, decodePng } from "./png.js";
+import { ART } from "./paths.js";
 
-const ART = new URL("../../test-artifacts/", import.meta.url).pathname;
 
 /** Waits for the view to draw a frame after the last change. */
 export async function settle(page) {

@@ -6,21 +6,18 @@
 // beside it, the play button plays the run in real time, and a payload the model
 // lacks makes computed torque track worse. Screenshots go to test-artifacts/.
 //
-//   node --test tests/page/control.test.js        (after make build)
+//   node --test tests/browser/page/control.test.js        (after make build)
 
 import { after, before, describe, test } from "node:test";
 import assert from "node:assert/strict";
-import { mkdirSync } from "node:fs";
 
-import { serve } from "./server.js";
-import { BACKENDS, launch, openPage, framesAtLeast } from "./browser.js";
-import { serveWidget } from "../widget/server.js";
-import { countDiff, open, reveal } from "../widget/helpers.js";
-import { stableShot } from "./shots.js";
 
-const ART = new URL("../../test-artifacts/", import.meta.url).pathname;
-mkdirSync(ART, { recursive: true });
-const WEB = new URL("../../web/", import.meta.url).pathname;
+import { BACKENDS, launch, openPage, framesAtLeast } from "../lib/chromium.js";
+import { serve, serveWidget } from "../lib/server.js";
+import { countDiff, open, reveal } from "../lib/widget.js";
+import { stableShot } from "../lib/shots.js";
+import { ART, WEB } from "../lib/paths.js";
+
 
 /** Presses Run in `root`; the status line's worst error (rad) once that run has finished. */
 async function runAndWait(page, root) {

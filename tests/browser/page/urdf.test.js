@@ -4,21 +4,19 @@
 // on the arm in the three ways (meshes over the skeleton, meshes, skeleton), and a
 // widget with model="…/so101_new_calib.urdf". Screenshots go to test-artifacts/.
 //
-//   node --test tests/page/urdf.test.js      (after make build)
+//   node --test tests/browser/page/urdf.test.js      (after make build)
 
 import { after, before, describe, test } from "node:test";
 import assert from "node:assert/strict";
-import { mkdirSync, readdirSync, readFileSync } from "node:fs";
+import { readdirSync, readFileSync } from "node:fs";
 import { execFileSync } from "node:child_process";
 
-import { serveWidget } from "../widget/server.js";
-import { BACKENDS, launch, openPage } from "./browser.js";
-import { decodePng, countDiff, countUnlike } from "./png.js";
+import { serveWidget } from "../lib/server.js";
+import { BACKENDS, launch, openPage } from "../lib/chromium.js";
+import { decodePng, countDiff, countUnlike } from "../lib/png.js";
+import { ART, WEB } from "../lib/paths.js";
 
-const ART = new URL("../../test-artifacts/", import.meta.url).pathname;
-mkdirSync(ART, { recursive: true });
-const WEB = new URL("../../web/", import.meta.url).pathname;
-const SO101 = new URL("../fixtures/urdf/so101/", import.meta.url).pathname;
+const SO101 = new URL("../../fixtures/urdf/so101/", import.meta.url).pathname;
 const BACKGROUND = [244, 246, 250];
 
 /** The SO-101's URDF and meshes zipped (Python's zipfile, deflated), as a student would send them. */
@@ -33,8 +31,8 @@ with zipfile.ZipFile(sys.argv[2], "w", zipfile.ZIP_DEFLATED) as z:
                 z.write(p, os.path.join("so101", os.path.relpath(p, root)))`, SO101, ZIP]);
 
 test("web/vendor/fflate is npm's fflate, byte for byte (package.json pins it)", () => {
-  const vendored = readFileSync(new URL("../../web/vendor/fflate/browser.js", import.meta.url));
-  const published = readFileSync(new URL("../../node_modules/fflate/esm/browser.js", import.meta.url));
+  const vendored = readFileSync(new URL("../../../web/vendor/fflate/browser.js", import.meta.url));
+  const published = readFileSync(new URL("../../../node_modules/fflate/esm/browser.js", import.meta.url));
   assert.ok(vendored.equals(published), "copy node_modules/fflate/esm/browser.js to web/vendor/fflate/");
 });
 

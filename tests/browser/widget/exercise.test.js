@@ -7,13 +7,13 @@
 import { after, before, describe, test } from "node:test";
 import assert from "node:assert/strict";
 
-import { BACKENDS, launch } from "../page/browser.js";
-import { serveWidget } from "./server.js";
-import { ART, open, reveal, settle, widgetShot } from "./helpers.js";
-import { assertAxeClean } from "../page/checks.js";
-import { findLeaks } from "../page/leaks.js";
+import { BACKENDS, launch } from "../lib/chromium.js";
+import { serveWidget } from "../lib/server.js";
+import { open, reveal, settle, widgetShot } from "../lib/widget.js";
+import { assertAxeClean } from "../lib/checks.js";
+import { findLeaks } from "../lib/leaks.js";
+import { ART, WEB } from "../lib/paths.js";
 
-const WEB = new URL("../../web/", import.meta.url).pathname;
 
 /** An exercise link's code, as Exercise.link writes it: v1. and base64url JSON. */
 const codeOf = (description) => `v1.${Buffer.from(JSON.stringify(description)).toString("base64url")}`;

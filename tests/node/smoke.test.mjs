@@ -1,7 +1,7 @@
 // The built package (web/pkg, from `make build`) in Node: one call of each method
 // of the JavaScript API, each checked against a value it must have.
 //
-//   node --test tests/node/smoke.mjs          (LITTLERA_PKG=dir to test another build,
+//   node --test tests/node/smoke.test.mjs          (LITTLERA_PKG=dir to test another build,
 //                                             LITTLERA_PKG_EXTRA=dir another web/pkg-extra)
 //
 // The module is loaded as a page or a Worker would load it, from its bytes:
@@ -205,7 +205,7 @@ await urdfModule.default({ module_or_path: await readFile(path.join(urdfPkg, "li
 
 test("a URDF as a Robot (web/pkg-extra), its meshes as triangles", async () => {
   // The default package leaves the importer out; web/pkg-extra has it.
-  assert.equal(Robot.fromUrdf, undefined);
+  assert.equal(typeof Robot.fromUrdf, urdfPkg === pkg ? "function" : "undefined");
   const UrdfRobot = urdfModule.Robot;
   const dir = path.join(here, "../fixtures/urdf/so101");
   const text = await readFile(path.join(dir, "so101_new_calib.urdf"), "utf8");

@@ -1,8 +1,9 @@
-// A static server for the widget's tests: like tests/page/server.js, but it can
-// mount web/ under another path (the widget served from a "CDN" folder that is not
-// the page's), serve pages a test writes in memory, and send a
-// Content-Security-Policy header. It logs every response, so a test can count the
-// wasm downloads and measure what a page downloads (gzip -9 of each file).
+// The browser tests' one static server, on 127.0.0.1 (a free port). It serves
+// .wasm as application/wasm, can mount web/ under another path (the widget served
+// from a "CDN" folder that is not the page's), serve pages a test writes in memory,
+// and send a Content-Security-Policy header. It logs every response (path, bytes,
+// the file it came from, its gzip -9 size on demand), so a test can count the wasm
+// downloads and measure what a first load downloads.
 
 import { createServer } from "node:http";
 import { readFile, stat } from "node:fs/promises";
@@ -18,7 +19,7 @@ const TYPES = {
 /**
  * `mounts`: { "/url/prefix/": "/a/folder" }, longest prefix first; `pages`:
  * { "/path.html": "text" } (served by their extension's type); `csp`: a
- * Content-Security-Policy value for HTML responses.
+ * Content-Security-Policy value for HTML responses. The URL has no trailing slash.
  */
 export async function serveWidget({ mounts, pages = {}, csp = null }) {
   const table = Object.entries(mounts).map(([prefix, dir]) => [prefix, resolve(dir)])
@@ -30,6 +31,7 @@ export async function serveWidget({ mounts, pages = {}, csp = null }) {
     try {
       let body;
       let type;
+      let file = null;
       if (path in pages) {
         body = Buffer.from(pages[path]);
         type = TYPES[extname(path)] || TYPES[".html"];
@@ -37,7 +39,7 @@ export async function serveWidget({ mounts, pages = {}, csp = null }) {
         const hit = table.find(([prefix]) => path.startsWith(prefix));
         if (!hit) throw new Error("no mount");
         const [prefix, base] = hit;
-        let file = normalize(join(base, path.slice(prefix.length)));
+        file = normalize(join(base, path.slice(prefix.length)));
         if (!file.startsWith(base)) {
           res.writeHead(403).end();
           return;
@@ -47,7 +49,12 @@ export async function serveWidget({ mounts, pages = {}, csp = null }) {
         type = TYPES[extname(file)] || "application/octet-stream";
       }
       if (csp && type.startsWith("text/html")) headers["content-security-policy"] = csp;
-      log.push({ path, bytes: body.length, gzip: gzipSync(body, { level: 9 }).length });
+      let gzip = null;
+      log.push({
+        path, bytes: body.length, file,
+        // Compressed only when a test asks: most responses are never weighed.
+        get gzip() { return (gzip ??= gzipSync(body, { level: 9 }).length); },
+      });
       res.writeHead(200, { ...headers, "content-type": type });
       res.end(body);
     } catch {
@@ -58,4 +65,10 @@ export async function serveWidget({ mounts, pages = {}, csp = null }) {
   await new Promise((ok) => server.listen(0, "127.0.0.1", ok));
   const { port } = server.address();
   return { url: `http://127.0.0.1:${port}`, log, close: () => new Promise((ok) => server.close(ok)) };
+}
+
+/** `root` (web/, usually) at "/"; the URL ends with a slash. */
+export async function serve(root) {
+  const site = await serveWidget({ mounts: { "/": root } });
+  return { ...site, url: `${site.url}/` };
 }
