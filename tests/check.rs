@@ -5,7 +5,7 @@
 
 mod common;
 
-use littlera::check::efforts;
+use littlera::check::dynamics_units::{Family, Unit};
 use littlera::check::exercise::{
     Exercise, Outcome, Outcome::Open, Outcome::Revealed, Outcome::Right,
 };
@@ -1120,6 +1120,46 @@ fn an_exercise_check_never_gives_the_kits_value() {
 
 // ---- Per-student variants, hand-ins and re-grading. ----
 
+/// A practice exercise (`"graded": false`) shows the kit's value after a wrong
+/// try, as `arm.check` does; a graded one (the default) never does; the flag
+/// round-trips through the link and a bad value names its place.
+#[test]
+fn a_practice_exercise_shows_the_kits_value_and_a_graded_one_does_not() {
+    let graded = Exercise::read(&exercise_json()).unwrap();
+    assert!(graded.graded, "graded unless said otherwise");
+    assert!(graded.to_json().get("graded").is_none());
+    let mut practice_json = exercise_json();
+    practice_json["graded"] = json!(false);
+    let practice = Exercise::read(&practice_json).unwrap();
+    assert!(!practice.graded);
+    assert_eq!(practice.to_json()["graded"], json!(false));
+    assert!(!Exercise::from_link(&practice.link()).unwrap().graded);
+    let arm = practice.model().unwrap();
+    let mut data = Data::new(&arm);
+    let s = practice.state.clone().unwrap();
+    let tau = dynamics::rnea(&arm, &mut data, &s.q, &s.qd, &s.qdd).to_vec();
+    let zeros = Answer::Text("0, 0, 0, 0, 0".into());
+    let shown = practice.check(&arm, &mut data, 2, &zeros, None).unwrap();
+    let held = graded.check(&arm, &mut data, 2, &zeros, None).unwrap();
+    for ((p, g), t) in shown.entries.iter().zip(&held.entries).zip(&tau) {
+        assert_eq!(g.expected, None);
+        if t.abs() > 1e-12 {
+            // The exercise is in mm: τ in kg mm²/s², 10⁶ times N m.
+            let kit = p.expected.expect("practice gives the kit's value");
+            assert!(
+                (kit - t * 1e6).abs() <= 1e-9 * (t * 1e6).abs(),
+                "{kit} vs {}",
+                t * 1e6
+            );
+        }
+    }
+    practice_json["graded"] = json!("yes");
+    assert_eq!(
+        Exercise::read(&practice_json).unwrap_err(),
+        "exercise.graded: expected true or false, got the text \"yes\""
+    );
+}
+
 /// The exercise of [`exercise_json`] with each student's q₁, q₂, q₃ and q̇₁ drawn.
 fn varied_exercise() -> Exercise {
     let mut v = exercise_json();
@@ -1568,7 +1608,7 @@ fn torques_and_forces_in_the_units_a_course_uses() {
         assert!(all(&r), "{option}: {:?}", verdicts(&r));
         assert_eq!(
             options.to_json()["torque"].as_str().unwrap_or("consistent"),
-            efforts::TorqueUnit::from_name(option).unwrap().name()
+            Unit::from_name(Family::Torque, option).unwrap().name()
         );
     }
     // A unit typed after each number wins over the option's: kg·cm typed, N·m asked.
@@ -1678,5 +1718,201 @@ fn torques_and_forces_in_the_units_a_course_uses() {
     assert!(
         e.starts_with("options.torque: unknown unit \"ft lb\""),
         "{e}"
+    );
+}
+
+/// Velocities, accelerations and mass-matrix entries in SI while the lengths are
+/// in mm, by the options `velocity`, `acceleration` and `inertia` or typed after
+/// the number; M(q)'s entries of a prismatic joint in kg m and kg (Craig (6.59):
+/// q̇ᵀ M q̇ is an energy whatever the joints), each unit's hint naming both.
+#[test]
+fn velocities_accelerations_and_inertias_in_the_units_a_course_uses() {
+    let arm = littlera();
+    let mut data = Data::new(&arm);
+    let s = JointState {
+        q: vec![0.1, 0.6, -0.9, 0.3, 0.2],
+        qd: vec![0.5, -0.4, 0.3, 0.2, -0.1],
+        qdd: vec![1.0, -1.0, 0.5, 0.2, 0.3],
+    };
+    let at = |model: &Model, s: &JointState, extra: serde_json::Value| {
+        let mut v = json!({ "units": "mm", "state": { "q": s.q, "qd": s.qd, "qdd": s.qdd } });
+        for (k, x) in extra.as_object().unwrap() {
+            v[k] = x.clone();
+        }
+        CheckOptions::read(&v, "options", model).unwrap()
+    };
+    let text = |values: &[f64], scale: f64, unit: &str| {
+        Answer::Text(
+            values
+                .iter()
+                .map(|x| format!("{:.9e}{unit}", x * scale))
+                .collect::<Vec<_>>()
+                .join(", "),
+        )
+    };
+    let b = dynamics::rnea_breakdown(&arm, &mut data, &s.q, &s.qd, &s.qdd, Wrench::default());
+    let value = |name: &str, link: usize| {
+        b.steps
+            .iter()
+            .find(|st| st.link == link && st.quantity.name() == name)
+            .unwrap()
+            .value_slice()
+            .to_vec()
+    };
+    let item = |name: &str, link: usize| {
+        Quantity::Rne(RneItem::Named {
+            quantity: name.into(),
+            link,
+        })
+    };
+    let all = |r: &Report| r.all_right;
+    // A matrix's rows, one a line.
+    let rows = |values: &[f64], n: usize, scale: f64| {
+        Answer::Text(
+            values
+                .chunks(n)
+                .map(|row| {
+                    row.iter()
+                        .map(|x| format!("{:.9e}", x * scale))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                })
+                .collect::<Vec<_>>()
+                .join("\n"),
+        )
+    };
+    // ³v̇₃ in m/s² (SI): by the option, typed, or 1000 times that in mm/s² (the default with mm).
+    let (vdot3, q3) = (value("vdot", 3), item("vdot", 3));
+    assert!(vdot3.iter().all(|x| x.abs() > 1e-3), "{vdot3:?}");
+    let m_s2 = at(&arm, &s, json!({ "acceleration": "m/s^2" }));
+    assert_eq!(m_s2.to_json()["acceleration"], "m/s²");
+    assert!(all(&check(
+        &arm,
+        &mut data,
+        &q3,
+        &text(&vdot3, 1.0, ""),
+        &m_s2
+    )
+    .unwrap()));
+    let mm = at(&arm, &s, json!({}));
+    assert!(all(&check(
+        &arm,
+        &mut data,
+        &q3,
+        &text(&vdot3, 1e3, ""),
+        &mm
+    )
+    .unwrap()));
+    assert!(all(&check(
+        &arm,
+        &mut data,
+        &q3,
+        &text(&vdot3, 1.0, " m/s²"),
+        &mm
+    )
+    .unwrap()));
+    assert!(all(&check(
+        &arm,
+        &mut data,
+        &q3,
+        &text(&vdot3, 1e3, " mm/s^2"),
+        &m_s2
+    )
+    .unwrap()));
+    let r = check(&arm, &mut data, &q3, &text(&vdot3, 1.0, ""), &mm).unwrap();
+    assert!(!r.all_right);
+    assert_eq!(
+        r.entries[0].hint.as_deref(),
+        Some("right in m/s², not mm/s² (option acceleration: \"m/s²\")")
+    );
+    // ³v_C3 in m/s typed while mm/s is asked.
+    let (vc3, c3) = (value("vc", 3), item("vc", 3));
+    assert!(all(&check(
+        &arm,
+        &mut data,
+        &c3,
+        &text(&vc3, 1.0, " m/s"),
+        &mm
+    )
+    .unwrap()));
+    assert!(all(&check(
+        &arm,
+        &mut data,
+        &c3,
+        &text(&vc3, 1.0, ""),
+        &at(&arm, &s, json!({ "velocity": "m/s" }))
+    )
+    .unwrap()));
+    // An acceleration's unit on a velocity says why it cannot be read.
+    let r = check(&arm, &mut data, &c3, &text(&vc3, 1.0, " m/s²"), &mm).unwrap();
+    assert_eq!(r.entries[0].status, Status::Unparsed);
+    assert_eq!(
+        r.entries[0].message,
+        "the unit m/s² is an acceleration's, but this entry is a velocity"
+    );
+    // M(q) of LittleRA (five revolute joints): kg m² by the option, 10⁶ times that in kg mm².
+    let mass: Vec<f64> = dynamics::mass_matrix(&arm, &mut data, &s.q).to_vec();
+    let kg_m2 = at(&arm, &s, json!({ "inertia": "kg m²" }));
+    let mq = Quantity::MassMatrix;
+    let r = check(&arm, &mut data, &mq, &rows(&mass, 5, 1.0), &kg_m2).unwrap();
+    assert!(
+        all(&r),
+        "{:?}",
+        r.entries
+            .iter()
+            .map(|e| (e.status, e.message.clone(), e.hint.clone()))
+            .collect::<Vec<_>>()
+    );
+    assert!(all(
+        &check(&arm, &mut data, &mq, &rows(&mass, 5, 1e6), &mm).unwrap()
+    ));
+    let r = check(&arm, &mut data, &mq, &rows(&mass, 5, 1.0), &mm).unwrap();
+    assert_eq!(
+        r.entries[0].hint.as_deref(),
+        Some("right in kg m², not kg mm² (option inertia: \"kg m²\")")
+    );
+    // The Stanford arm's third joint slides: M₃₃ is in kg, M₁₃ in kg·length, M₁₁ in kg·length².
+    let stanford = preset("stanford").unwrap();
+    let mut sd = Data::new(&stanford);
+    let n = stanford.dof();
+    let ss = JointState {
+        q: (0..n).map(|k| 0.2 + 0.1 * k as f64).collect(),
+        qd: vec![0.0; n],
+        qdd: vec![0.0; n],
+    };
+    let m: Vec<f64> = dynamics::mass_matrix(&stanford, &mut sd, &ss.q).to_vec();
+    let mm_s = at(&stanford, &ss, json!({}));
+    // In mm, entry (i, j) is 1000^r times its SI value, r the revolute joints among i and j.
+    let revolute: Vec<i32> = stanford
+        .joints
+        .iter()
+        .map(|j| i32::from(j.kind == littlera::model::JointType::Revolute))
+        .collect();
+    assert_eq!(revolute[2], 0, "joint 3 slides");
+    let scaled: Vec<f64> = (0..n * n)
+        .map(|k| m[k] * 1e3f64.powi(revolute[k / n] + revolute[k % n]))
+        .collect();
+    assert!(all(&check(
+        &stanford,
+        &mut sd,
+        &mq,
+        &rows(&scaled, n, 1.0),
+        &mm_s
+    )
+    .unwrap()));
+    let kg_m2_s = at(&stanford, &ss, json!({ "inertia": "kg m²" }));
+    assert!(all(&check(
+        &stanford,
+        &mut sd,
+        &mq,
+        &rows(&m, n, 1.0),
+        &kg_m2_s
+    )
+    .unwrap()));
+    // An unknown unit names its place and what it takes.
+    let e = CheckOptions::read(&json!({ "acceleration": "g" }), "options", &arm).unwrap_err();
+    assert_eq!(
+        e,
+        "options.acceleration: unknown unit \"g\" (expected \"m/s²\", \"mm/s²\" or \"consistent\")"
     );
 }

@@ -26,9 +26,12 @@
 //! items from being read at a glance; it hides nothing from a student who
 //! decodes it, and there is nothing to hide, since the answers are not in it.
 //!
-//! **A check never gives the kit's value** ([`Exercise::check`] withholds it):
-//! at the exercise's state the value is the answer, and one wrong try would
-//! print it. The verdict per entry, the hints and the state checked stay.
+//! **A graded exercise's check never gives the kit's value** ([`Exercise::check`]
+//! withholds it): at the exercise's state the value is the answer, and one wrong
+//! try would print it. The verdict per entry, the hints and the state checked
+//! stay. Every exercise is graded unless its description says `"graded": false`
+//! (practice, where a wrong try shows the kit's value beside the student's; a
+//! revealed item is recorded as revealed all the same).
 //!
 //! **The verification code** (`K7Q2-9XMD-4B`) is 40 bits of an FNV-1a hash of
 //! the exercise's link, the student's name as typed and each item's
@@ -93,6 +96,9 @@ pub struct Exercise {
     pub variants: Option<Variants>,
     /// What is asked.
     pub items: Vec<Item>,
+    /// Whether it is assessed: a check never gives the kit's value (`true`, the
+    /// default); `false` for practice, where a wrong try shows it.
+    pub graded: bool,
 }
 
 /// Where a student stands on one item.
@@ -158,8 +164,21 @@ impl Exercise {
         let o = Object::read(
             v,
             place,
-            &["title", "arm", "state", "options", "variants", "items"],
+            &[
+                "title", "arm", "state", "options", "variants", "items", "graded",
+            ],
         )?;
+        let graded = match o.get("graded") {
+            None => true,
+            Some(Value::Bool(b)) => *b,
+            Some(other) => {
+                return Err(format!(
+                    "{}: expected true or false, got {}",
+                    o.place("graded"),
+                    describe(other)
+                ))
+            }
+        };
         let title = o.text("title")?.unwrap_or_default().to_string();
         let arm = match o.require("arm", "a preset's name or a model's JSON")? {
             Value::String(name) => {
@@ -254,6 +273,7 @@ impl Exercise {
             options,
             variants,
             items,
+            graded,
         })
     }
 
@@ -283,6 +303,9 @@ impl Exercise {
         }
         if let Some(variants) = &self.variants {
             v["variants"] = variants.to_json();
+        }
+        if !self.graded {
+            v["graded"] = json!(false);
         }
         v
     }
@@ -408,8 +431,8 @@ impl Exercise {
         } else {
             self.state_for(model, id)
         };
-        // The kit's value is the answer: never in an exercise's report.
-        options.withhold = true;
+        // The kit's value is the answer: never in a graded exercise's report.
+        options.withhold = self.graded;
         check(model, data, &item.quantity, answer, &options)
     }
 

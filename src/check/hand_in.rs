@@ -22,6 +22,7 @@
 use serde::Serialize;
 use serde_json::{json, Map, Value};
 
+use super::dynamics_units::DynamicsUnits;
 use super::exercise::{Exercise, Outcome};
 use super::fields::{describe, Object};
 use super::quantity::Quantity;
@@ -142,15 +143,20 @@ pub fn read_items(v: &Value, place: &str) -> Result<Vec<Answered>, String> {
     let mut items = Vec::with_capacity(list.len());
     for (k, item) in list.iter().enumerate() {
         let at = format!("{place}[{k}]");
-        let i = Object::read(
-            item,
-            &at,
-            &[
-                "answer", "units", "theta", "symbols", "torque", "force", "outcome",
-            ],
-        )?;
+        // The keys of an answer's options it carries: the lengths, θ, the
+        // symbols, and the units of DynamicsUnits.
+        let carried: Vec<&str> = ["units", "theta", "symbols"]
+            .into_iter()
+            .chain(DynamicsUnits::KEYS)
+            .collect();
+        let known: Vec<&str> = carried
+            .iter()
+            .copied()
+            .chain(["answer", "outcome"])
+            .collect();
+        let i = Object::read(item, &at, &known)?;
         let mut options = Map::new();
-        for key in ["units", "theta", "symbols", "torque", "force"] {
+        for &key in &carried {
             match i.get(key) {
                 None | Some(Value::Null) => {}
                 Some(Value::String(s)) if s.is_empty() => {}

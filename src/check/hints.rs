@@ -48,13 +48,14 @@ pub enum Hint {
     OtherReading(Reading),
     /// Right in the other length unit.
     OtherUnit(Units),
-    /// A force or torque right in another unit than the one asked
-    /// ([`super::efforts`]): its label, the asked one's, the option to give.
+    /// An entry with a unit (a force, a torque, an acceleration, ...) right in
+    /// another unit than the one asked ([`super::dynamics_units`]): its label,
+    /// the asked one's, the option to give.
     OtherEffortUnit {
         /// The unit it is right in.
-        right: &'static str,
+        right: String,
         /// The unit asked.
-        asked: &'static str,
+        asked: String,
         /// The option that reads it so (`torque: "N m"`).
         option: String,
     },

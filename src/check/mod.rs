@@ -35,7 +35,7 @@
 //! JavaScript API); [`exercise`] describes exercises an instructor sends as a link.
 
 pub mod answer;
-pub mod efforts;
+pub mod dynamics_units;
 pub mod eval;
 pub mod exercise;
 pub mod fields;
@@ -60,7 +60,7 @@ pub use report::{At, Entry, Position, Report, Status};
 pub use states::{JointState, Units};
 
 use answer::Cell;
-use efforts::{ForceUnit, Kind, TorqueUnit};
+use dynamics_units::{DynamicsUnits, Kind};
 use eval::{Env, Formula, Param};
 use fields::Object;
 use hints::{Context, Hint, Suspect};
@@ -95,11 +95,9 @@ pub struct CheckOptions {
     /// Leave the kit's values out of the report (verdicts, hints and states
     /// stay): an exercise's check, where the value at its state is the answer.
     pub withhold: bool,
-    /// The unit of torques (N·m, N·mm, kg·cm), apart from the lengths'
-    /// ([`efforts`]).
-    pub torque: TorqueUnit,
-    /// The unit of forces (N), apart from the lengths'.
-    pub force: ForceUnit,
+    /// The units of velocities, accelerations, forces, torques (N·m, N·mm,
+    /// kg·cm) and inertias, apart from the lengths' ([`dynamics_units`]).
+    pub dynamics: DynamicsUnits,
 }
 
 impl Default for CheckOptions {
@@ -113,8 +111,7 @@ impl Default for CheckOptions {
             seed: 1,
             tolerance: None,
             withhold: false,
-            torque: TorqueUnit::Consistent,
-            force: ForceUnit::Consistent,
+            dynamics: DynamicsUnits::default(),
         }
     }
 }
@@ -139,8 +136,11 @@ impl CheckOptions {
             "seed",
             "tolerance",
             "withhold",
-            "torque",
+            "velocity",
+            "acceleration",
             "force",
+            "torque",
+            "inertia",
         ];
         let o = Object::read(v, place, &known)?;
         out.units = match o.text("units")? {
@@ -207,22 +207,7 @@ impl CheckOptions {
             }
             out.tolerance = Some(t);
         }
-        if let Some(u) = o.text("torque")? {
-            out.torque = TorqueUnit::from_name(u).ok_or_else(|| {
-                format!(
-                    "{}: unknown unit {u:?} (expected \"N m\", \"N mm\", \"kg cm\" or \"consistent\")",
-                    o.place("torque")
-                )
-            })?;
-        }
-        if let Some(u) = o.text("force")? {
-            out.force = ForceUnit::from_name(u).ok_or_else(|| {
-                format!(
-                    "{}: unknown unit {u:?} (expected \"N\" or \"consistent\")",
-                    o.place("force")
-                )
-            })?;
-        }
+        out.dynamics = DynamicsUnits::read(&o)?;
         if let Some(w) = o.get("withhold") {
             out.withhold = w.as_bool().ok_or_else(|| {
                 format!(
@@ -268,12 +253,7 @@ impl CheckOptions {
         if self.withhold {
             v["withhold"] = json!(true);
         }
-        if self.torque != TorqueUnit::Consistent {
-            v["torque"] = json!(self.torque.name());
-        }
-        if self.force != ForceUnit::Consistent {
-            v["force"] = json!(self.force.name());
-        }
+        self.dynamics.write(&mut v);
         v
     }
 }
@@ -366,8 +346,8 @@ fn check_entries(
         reading: options.theta.other(),
         ..vocab
     };
-    // Each entry a force, a torque or neither, for the units chosen for them.
-    let kinds = efforts::kinds(quantity, model, data);
+    // What each entry measures (a force, an acceleration, ...), for the units chosen for them.
+    let kinds = dynamics_units::kinds(quantity, model, data);
     let mut slots: Vec<Slot<'_>> = Vec::new();
     for r in 0..layout.rows {
         for c in 0..cols {
@@ -480,19 +460,13 @@ fn check_entries(
             .iter()
             .zip(&typed)
             .all(|(x, t)| !x.exact_for(&p.params) || close(*t, x.expected.get(r, c)));
-        // Right in another force or torque unit (kg cm for N m, say).
+        // Right in another unit of its kind (kg cm for N m, m/s² for mm/s², say).
         let kind = kinds.get(r * cols + c).copied().unwrap_or(Kind::Other);
-        let effort = efforts::right_in(
-            kind,
-            options.units,
-            options.torque,
-            options.force,
-            |ratio| {
-                ctxs.iter()
-                    .zip(&typed)
-                    .all(|(x, t)| close(*t / ratio, x.expected.get(r, c)))
-            },
-        );
+        let effort = dynamics_units::right_in(kind, options.units, &options.dynamics, |ratio| {
+            ctxs.iter()
+                .zip(&typed)
+                .all(|(x, t)| close(*t / ratio, x.expected.get(r, c)))
+        });
         let hint = if let Some((right, asked, option)) = effort {
             Some(Hint::OtherEffortUnit {
                 right,
@@ -509,7 +483,7 @@ fn check_entries(
                 .map(|x| {
                     let mut v = hints::variants(quantity, &x.arm, data, &x.joints);
                     for (_, m) in &mut v {
-                        efforts::convert(m, &kinds, options.units, options.torque, options.force);
+                        dynamics_units::convert(m, &kinds, options.units, &options.dynamics);
                     }
                     v
                 })
@@ -634,17 +608,12 @@ fn prepare<'g>(
         None => Position::of(&cell.text, span.start, span.end, true),
     };
     // A unit typed after the number (`0.5685 N m`): read apart, the value converted.
-    let (body, ratio) = match efforts::typed_unit(
-        &cell.text,
-        kind,
-        options.units,
-        options.torque,
-        options.force,
-    ) {
-        Ok(Some((len, ratio))) => (&cell.text[..len], ratio),
-        Ok(None) => (cell.text.as_str(), 1.0),
-        Err(message) => return unparsed(&cell.text, message, None, None),
-    };
+    let (body, ratio) =
+        match dynamics_units::typed_unit(&cell.text, kind, options.units, &options.dynamics) {
+            Ok(Some((len, ratio))) => (&cell.text[..len], ratio),
+            Ok(None) => (cell.text.as_str(), 1.0),
+            Err(message) => return unparsed(&cell.text, message, None, None),
+        };
     let tree = match grammar::parse(body) {
         Ok(t) => t,
         Err(e) => {
@@ -750,9 +719,8 @@ impl Ctx {
         let other_joints = sample.joints.in_units(model, units.other());
         let mut expected = quantity.expected(&arm, data, &joints);
         let mut other_expected = quantity.expected(&other_arm, data, &other_joints);
-        let (torque, force) = (options.torque, options.force);
-        efforts::convert(&mut expected, kinds, units, torque, force);
-        efforts::convert(&mut other_expected, kinds, units.other(), torque, force);
+        dynamics_units::convert(&mut expected, kinds, units, &options.dynamics);
+        dynamics_units::convert(&mut other_expected, kinds, units.other(), &options.dynamics);
         // A transform typed without its last row: 3 rows checked.
         expected.rows = expected.rows.min(rows.max(1));
         other_expected.rows = other_expected.rows.min(rows.max(1));

@@ -159,7 +159,7 @@ for (const backend of BACKENDS) {
       assert.equal(await handout.locator('[data-part="handout-dh"] tbody tr').count(), 5);
       assert.match(await handout.locator('[data-part="handout-dh"] tbody tr').nth(3).textContent(), /α₃ = −180\.0°.*a₃ = 95\.0 mm.*θ₄ = q₄ − 90\.0°.*d₄ = 0\.0 mm/);
       assert.match(await handout.locator('[data-part="handout-state"]').textContent(), /q = \(20\.0°, 60\.0°, −40\.0°, 30\.0°, 45\.0°\), q̇ = \(30\.0 °\/s/);
-      assert.equal(await handout.locator('[data-part="handout-units"]').textContent(), "Answers: lengths in m, torques in N·m (forces in N).");
+      assert.equal(await handout.locator('[data-part="handout-units"]').textContent(), "Answers: lengths in m, torques in N·m (forces in N, accelerations in m/s², M(q) in kg·m²).");
       assert.deepEqual(await handout.locator('[data-part="handout-items"] li').allTextContents(),
         ["³₄T, symbolically", "⁴f₄ at this state, in N", "τ, at the exercise's state"]);
       await handout.screenshot({ path: `${ART}coursework-handout-${backend}.png` });
@@ -524,6 +524,43 @@ for (const backend of BACKENDS) {
       arm.free();
       assert.deepEqual(teacherErrors, []);
       await teacher.close();
+    });
+
+    test("a practice exercise (graded unticked) shows the kit's value after a wrong try; a graded one never", logicOnly(backend), async () => {
+      // The instructor unticks "Graded": the link says graded: false.
+      const { page: teacher } = await openPage(browser, `${server.url}index.html`);
+      const compose = teacher.locator("#exercise-body");
+      await teacher.locator("#panel-exercise > summary").click();
+      await compose.locator('[data-part="compose-graded"]').uncheck();
+      await compose.locator('[data-action="compose-kind"]').selectOption("tau");
+      await compose.locator('[data-action="add-item"]').click();
+      await compose.locator('[data-action="make-link"]').click();
+      await compose.locator('[data-part="link-row"]:not([hidden])').waitFor();
+      const link = await compose.locator('[data-part="exercise-link"]').inputValue();
+      const description = JSON.parse(Buffer.from(link.split("exercise=v1.")[1], "base64url").toString());
+      assert.equal(description.graded, false);
+      await teacher.close();
+      // The student: told it is practice; a wrong τ shows the kit's value beside theirs.
+      for (const graded of [false, true]) {
+        const desc = { ...description, graded };
+        const code = `v1.${Buffer.from(JSON.stringify(desc)).toString("base64url")}`;
+        const { page, errors } = await openPage(browser, `${server.url}index.html#exercise=${code}`);
+        const item = page.locator("#exercise-body li.exercise-item").first();
+        await item.waitFor();
+        assert.equal(await page.locator('#exercise-body [data-part="practice-note"]').count(), graded ? 0 : 1);
+        await item.locator('[data-part="answer"]').fill("0, 0, 0, 0, 0");
+        assert.equal(await verdictAfter(item, () => item.locator('button[data-action="check"]').click()), "false");
+        const values = await item.locator('[data-part="report"] .values').count();
+        const text = await item.locator('[data-part="report"]').textContent();
+        if (graded) {
+          assert.equal(values, 0, text);
+          assert.match(text, /not the kit's value/);
+        } else {
+          assert.ok(values > 0, text);
+        }
+        assert.deepEqual(errors, []);
+        await page.close();
+      }
     });
 
     test("a damaged exercise link says so and leaves the page working", logicOnly(backend), async () => {

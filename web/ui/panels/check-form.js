@@ -43,14 +43,20 @@ export function answerForm(t, { id, units = "mm", label, buttons = "", theta = "
 }
 
 /**
- * The force and torque units a form offers (src/check/efforts.rs): the
- * torque's, forces then in N; "" keeps both consistent with the lengths.
+ * The units of dynamics a form offers (src/check/dynamics_units.rs), named by
+ * the torque's: with N·m or kg·cm the rest is SI (N, m/s, m/s², kg·m²), with
+ * N·mm forces are in N and the rest follows the lengths; "" keeps every one
+ * consistent with the lengths.
  */
 export const EFFORTS = ["N m", "N mm", "kg cm", ""];
 
-/** The options `torque` and `force` of a form's choice ("": consistent with the lengths, said so over an exercise's own). */
+const SI_REST = { force: "N", velocity: "m/s", acceleration: "m/s²", inertia: "kg m²" };
+const CONSISTENT = { torque: "consistent", force: "consistent", velocity: "consistent", acceleration: "consistent", inertia: "consistent" };
+
+/** The options `torque`, `force`, `velocity`, `acceleration`, `inertia` of a form's choice ("": consistent with the lengths, said so over an exercise's own). */
 export function effortOptions(choice) {
-  return choice ? { torque: choice, force: "N" } : { torque: "consistent", force: "consistent" };
+  if (!choice) return { ...CONSISTENT };
+  return choice === "N mm" ? { ...CONSISTENT, torque: choice, force: "N" } : { ...CONSISTENT, ...SI_REST, torque: choice };
 }
 
 /** The form's choice for options that say `torque` (an exercise's): "" where they say none. */

@@ -219,6 +219,7 @@ function buildStudent(root, ctx) {
     </li>`).join("");
   root.innerHTML = `${heading(options.level || 0, esc(local.desc.title || t("exercise.untitled")), { html: true, cls: "exercise-title" })}
     <p class="hint">${esc(t("exercise.studentIntro", { n: local.desc.items.length }))}</p>
+    ${local.desc.graded === false ? `<p class="hint" data-part="practice-note">${esc(t("exercise.practiceNote"))}</p>` : ""}
     <p class="readout" data-part="exercise-state"></p>
     ${local.desc.variants ? `<div class="row">${idField}</div>` : ""}
     <p class="readout" data-part="progress" aria-live="polite"></p>
@@ -516,6 +517,7 @@ function buildCompose(root, ctx) {
     <p data-part="compose-arm"></p>
     <div class="row">
       <label><input type="checkbox" data-part="compose-state" checked> ${esc(t("exercise.withState"))}</label>
+      <label><input type="checkbox" data-part="compose-graded" checked> ${esc(t("exercise.gradedBox"))}</label>
       <label><span>${esc(t("exercise.vary"))}</span> <input type="text" inputmode="decimal" data-part="compose-vary" size="4" value="0"> °</label>
       <label><span>${esc(t("check.units"))}</span> <select data-part="compose-units">${opts(["mm", "m"], ctx.u.si ? "m" : "mm")}</select></label>
       <label><span>${esc(t("check.efforts"))}</span> <select data-part="compose-efforts">${opts(EFFORTS, "N m", (e) => t(`check.efforts.${e || "consistent"}`))}</select></label>
@@ -676,6 +678,8 @@ function description(root, ctx) {
     },
     items: local.draft.items.map((i) => ({ ...i, symbolic: withState ? i.symbolic : i.quantity.kind !== "ik" })),
   };
+  // Graded unless the instructor makes it practice (the core's default).
+  if (!root.querySelector('[data-part="compose-graded"]').checked) desc.graded = false;
   const asked = withState ? readState(root, ctx) : null;
   if (asked) {
     desc.state = asked;
