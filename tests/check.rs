@@ -1160,6 +1160,120 @@ fn a_practice_exercise_shows_the_kits_value_and_a_graded_one_does_not() {
     );
 }
 
+/// Each student's own inverse-kinematics target: the pose at the item's joint
+/// values moved by offsets drawn from `targetJoints` (whole degrees, reachable by
+/// construction), the same from the same ID, another for another; checked
+/// against their own branches; an exercise of IK items alone needs no state.
+#[test]
+fn each_student_has_their_own_ik_target() {
+    let arm = littlera();
+    let q = [0.4, 0.9, -0.7, 0.3, 0.5];
+    let base = Target::from_pose(TargetMode::PositionAxis, &arm, &q);
+    let rpy = littlera::transforms::roll_pitch_yaw(&base.rotation).to_array();
+    let json = json!({
+        "arm": "littlera",
+        "items": [{ "quantity": { "kind": "ik", "target": {
+            "mode": "position+axis", "position": base.position.to_array(), "rpy": rpy } } }],
+        "variants": { "targetJoints": [[-0.2, 0.2], [-0.2, 0.2], [-0.2, 0.2], null, null] },
+    });
+    let ex = Exercise::read(&json).unwrap();
+    assert_eq!(
+        Exercise::from_link(&ex.link()).unwrap().variants,
+        ex.variants,
+        "the ranges travel in the link"
+    );
+    // The item's target as read (its rotation from rpy, to rounding the pose's).
+    let Quantity::Ik(own) = ex.items[0].quantity.clone() else {
+        panic!("an IK item")
+    };
+    let target_of = |id: &str| match ex.quantity_for(&arm, 0, id).unwrap() {
+        Quantity::Ik(t) => t,
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(target_of(""), own, "no ID: the item's own target");
+    let ana = target_of("s1001");
+    assert_eq!(target_of("  S1001 "), ana, "the same ID, the same target");
+    let targets: Vec<Target> = (0..20)
+        .map(|k| target_of(&format!("s{}", 2000 + k)))
+        .collect();
+    let distinct: std::collections::BTreeSet<String> = targets
+        .iter()
+        .map(|t| format!("{:?}", t.position.to_array()))
+        .collect();
+    assert!(
+        distinct.len() >= 15,
+        "{} distinct targets of 20",
+        distinct.len()
+    );
+    let reach = |t: &Target| {
+        ik::solve(
+            &arm,
+            t,
+            &IkOptions {
+                all: true,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+    };
+    let own_q = reach(&own).q;
+    for t in &targets {
+        assert_eq!(t.mode, own.mode);
+        // Reached, at joint values whole degrees away from the item's own on joints 1-3.
+        let r = reach(t);
+        assert_eq!(r.status, ik::Status::Reached);
+        let near = r.solutions.iter().any(|s| {
+            (0..5).all(|i| {
+                let d = (s[i] - own_q[i]).to_degrees();
+                let whole = (d - d.round()).abs() < 1e-6 && d.abs() <= 0.2f64.to_degrees() + 1e-9;
+                if i < 3 {
+                    whole
+                } else {
+                    d.abs() < 1e-6
+                }
+            })
+        });
+        assert!(near, "{:?} from {own_q:?}", r.solutions);
+    }
+    // s1001's own branches are right for s1001, not for the item's own target.
+    let all = ik::solve(
+        &arm,
+        &ana,
+        &IkOptions {
+            all: true,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let rows: Vec<String> = all
+        .solutions
+        .iter()
+        .map(|s| {
+            s.iter()
+                .map(|x| format!("{x:.6}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+        .collect();
+    let answer = Answer::Text(rows.join("\n"));
+    let mut data = Data::new(&arm);
+    let mine = ex
+        .check_for(&arm, &mut data, 0, &answer, None, "s1001")
+        .unwrap();
+    assert!(mine.all_right, "{:?} {:?}", mine.entries, mine.notes);
+    let theirs = ex
+        .check_for(&arm, &mut data, 0, &answer, None, "s2000")
+        .unwrap();
+    assert!(!theirs.all_right);
+    // One range per joint.
+    let mut bad = json.clone();
+    bad["variants"]["targetJoints"] = json!([[-0.2, 0.2], null]);
+    assert_eq!(
+        Exercise::read(&bad).unwrap_err(),
+        "exercise.variants.targetJoints: 2 entries but littlera has 5 joints"
+    );
+}
+
 /// The exercise of [`exercise_json`] with each student's q₁, q₂, q₃ and q̇₁ drawn.
 fn varied_exercise() -> Exercise {
     let mut v = exercise_json();

@@ -14,6 +14,7 @@
 //!
 //! // A class: each student's variant, their hand-in, the instructor's re-grading.
 //! same.variant("s1001");                     // { q, qd, qdd }: s1001's own state
+//! same.target(3, "s1001");                   // an IK item's target for s1001: { mode, position, rpy, axis }
 //! same.check(arm, 2, studentAnswer, {}, "s1001");   // at s1001's state
 //! const handIn = same.handIn("Ana Li", "s1001", new Date().toISOString(),
 //!   [{ answer: "...", units: "mm", outcome: "right" }, ...]);   // JSON for the instructor
@@ -250,6 +251,30 @@ impl Exercise {
             .state_for(&self.model, id)
             .map(|s| crate::check::state_json(&s));
         to_js_with_nulls(&state)
+    }
+
+    /// Student `id`'s target for item `k` (0-based), if it is an
+    /// inverse-kinematics item: `{ mode, position (m), rpy (rad), axis }` (the
+    /// tool's z axis), moved by their variant's offset (the item's own for an
+    /// empty ID or an exercise without `targetOffset`); `null` for another item.
+    #[wasm_bindgen(
+        unchecked_return_type = "{ mode: string; position: number[]; rpy: number[]; axis: number[] } | null"
+    )]
+    pub fn target(&self, k: usize, id: &str) -> Result<JsValue, Error> {
+        let quantity = self
+            .exercise
+            .quantity_for(&self.model, k, id)
+            .map_err(fail)?;
+        let target = match quantity {
+            crate::check::quantity::Quantity::Ik(t) => Some(serde_json::json!({
+                "mode": t.mode.name(),
+                "position": t.position.to_array(),
+                "rpy": crate::transforms::roll_pitch_yaw(&t.rotation).to_array(),
+                "axis": t.rotation.z_axis.to_array(),
+            })),
+            _ => None,
+        };
+        to_js_with_nulls(&target)
     }
 
     /// A hand-in (an object to save as JSON): the exercise, the student, the

@@ -212,13 +212,16 @@ impl Exercise {
             None => CheckOptions::default(),
         };
         let variants = match o.get("variants") {
-            Some(_) if state.is_none() => {
-                return Err(format!(
-                    "{}: variants are drawn around the exercise's state, but the exercise has none (add state)",
-                    o.place("variants")
-                ));
+            Some(v) => {
+                let variants = Variants::read(v, &o.place("variants"), &model)?;
+                if variants.varies_state() && state.is_none() {
+                    return Err(format!(
+                        "{}: variants of q, qd and qdd are drawn around the exercise's state, but the exercise has none (add state)",
+                        o.place("variants")
+                    ));
+                }
+                Some(variants)
             }
-            Some(v) => Some(Variants::read(v, &o.place("variants"), &model)?),
             None => None,
         };
         let Some(Value::Array(list)) = o.get("items") else {
@@ -433,7 +436,26 @@ impl Exercise {
         };
         // The kit's value is the answer: never in a graded exercise's report.
         options.withhold = self.graded;
-        check(model, data, &item.quantity, answer, &options)
+        let quantity = self.quantity_for(model, k, id)?;
+        check(model, data, &quantity, answer, &options)
+    }
+
+    /// What item `k` (0-based) asks of student `id`: its quantity, with an
+    /// inverse-kinematics target moved by their variant's offset
+    /// ([`Variants::draw_target`]; the item's own for an empty ID).
+    pub fn quantity_for(&self, model: &Model, k: usize, id: &str) -> Result<Quantity, String> {
+        let item = self.items.get(k).ok_or_else(|| {
+            format!(
+                "item: expected a number from 0 to {}, got {k}",
+                self.items.len() - 1
+            )
+        })?;
+        Ok(match (&item.quantity, &self.variants) {
+            (Quantity::Ik(target), Some(v)) if !id.trim().is_empty() => {
+                Quantity::Ik(v.draw_target(model, target, &self.link(), id, k))
+            }
+            (q, _) => q.clone(),
+        })
     }
 
     /// The verification code of each item's outcome, for the student named

@@ -5,10 +5,17 @@
 //! ```text
 //! "variants": { "q":   [[-0.5, 0.5], [0.2, 1.2], null, [0, 0.8], null],   // SI, per joint
 //!               "qd":  [[-1, 1], ...],                                      // optional
-//!               "qdd": [[-2, 2], ...] }                                     // optional
+//!               "qdd": [[-2, 2], ...],                                      // optional
+//!               "targetJoints": [[-0.2, 0.2], [-0.2, 0.2], null, ...] }    // optional
 //! ```
 //!
-//! A `null` range keeps the exercise's own value for that joint. A student's
+//! A `null` range keeps the exercise's own value for that joint. `targetJoints`
+//! gives each inverse-kinematics item a target of each student's own: the tool's
+//! pose at the joint values that reach the item's target, each moved by an offset
+//! drawn from its range (whole degrees or millimetres, each item drawn apart). A
+//! target moved in joint space stays one the arm reaches, which a target moved in
+//! space need not be: a five-axis arm cannot keep an approach axis while its base
+//! turns. A student's
 //! variant is drawn from a seed made of the exercise's link and the student's
 //! ID (case and spaces do not count), so it is the same on the student's page
 //! and the instructor's, on any machine, and needs no server. Each value is
@@ -23,6 +30,7 @@ use std::hash::Hasher;
 
 use super::fields::{describe, numbers, Object};
 use super::JointState;
+use crate::ik::{IkOptions, Status, Target};
 use crate::model::{JointType, Model};
 
 /// The ranges a student's state is drawn from: per joint, `None` to keep the
@@ -35,15 +43,19 @@ pub struct Variants {
     pub qd: Vec<Option<(f64, f64)>>,
     /// Joint accelerations.
     pub qdd: Vec<Option<(f64, f64)>>,
+    /// Offsets of the joint values an inverse-kinematics target is the pose of.
+    pub target_joints: Vec<Option<(f64, f64)>>,
 }
 
 /// The seed's first words: the form of the draw.
 const SEED_V1: &[u8] = b"littlera-variant/1\0";
+/// The seed's first words for a target's draw.
+const SEED_TARGET_V1: &[u8] = b"littlera-variant-target/1\0";
 
 impl Variants {
     /// Reads `{ q?, qd?, qdd? }`, each an array of `[lo, hi]` or `null` per joint.
     pub fn read(v: &Value, place: &str, model: &Model) -> Result<Variants, String> {
-        let o = Object::read(v, place, &["q", "qd", "qdd"])?;
+        let o = Object::read(v, place, &["q", "qd", "qdd", "targetJoints"])?;
         let n = model.dof();
         let ranges = |key: &str| -> Result<Vec<Option<(f64, f64)>>, String> {
             let Some(list) = o.get(key) else {
@@ -87,6 +99,7 @@ impl Variants {
             q: ranges("q")?,
             qd: ranges("qd")?,
             qdd: ranges("qdd")?,
+            target_joints: ranges("targetJoints")?,
         };
         for (i, r) in out.q.iter().enumerate() {
             let j = &model.joints[i];
@@ -114,12 +127,76 @@ impl Variants {
                 .collect()
         };
         let mut out = json!({});
-        for (key, v) in [("q", &self.q), ("qd", &self.qd), ("qdd", &self.qdd)] {
+        for (key, v) in [
+            ("q", &self.q[..]),
+            ("qd", &self.qd[..]),
+            ("qdd", &self.qdd[..]),
+            ("targetJoints", &self.target_joints[..]),
+        ] {
             if v.iter().any(Option::is_some) {
                 out[key] = list(v);
             }
         }
         out
+    }
+
+    /// Whether the joint state varies (`q`, `qd` or `qdd` has a range).
+    #[must_use]
+    pub fn varies_state(&self) -> bool {
+        [&self.q, &self.qd, &self.qdd]
+            .iter()
+            .any(|v| v.iter().any(Option::is_some))
+    }
+
+    /// Student `id`'s target for inverse-kinematics item `item` (0-based) of the
+    /// exercise of `link`: the tool's pose (in `base`'s mode) at the joint values
+    /// that reach `base`, each moved by an offset drawn from `target_joints`
+    /// (whole degrees, or millimetres, inside the joint's limits), so it is
+    /// reachable by construction; `base` itself without ranges or if `base` is
+    /// not reached.
+    #[must_use]
+    pub fn draw_target(
+        &self,
+        model: &Model,
+        base: &Target,
+        link: &str,
+        id: &str,
+        item: usize,
+    ) -> Target {
+        if self.target_joints.iter().all(Option::is_none) {
+            return *base;
+        }
+        let Ok(reached) = crate::ik::solve(model, base, &IkOptions::default()) else {
+            return *base;
+        };
+        if reached.status != Status::Reached {
+            return *base;
+        }
+        let mut h = FnvHasher::default();
+        h.write(SEED_TARGET_V1);
+        h.write(link.as_bytes());
+        h.write(b"\0");
+        h.write(normalise_id(id).as_bytes());
+        h.write(&(item as u64).to_le_bytes());
+        let mut rng = fastrand::Rng::with_seed(h.finish());
+        let q: Vec<f64> = reached
+            .q
+            .iter()
+            .enumerate()
+            .map(|(i, &b)| {
+                let u = rng.f64();
+                let Some((lo, hi)) = self.target_joints.get(i).copied().flatten() else {
+                    return b;
+                };
+                let j = &model.joints[i];
+                let offset = round_in(lo + u * (hi - lo), lo, hi, unit(j.kind));
+                (b + offset).clamp(j.lower, j.upper)
+            })
+            .collect();
+        let mut t = Target::from_pose(base.mode, model, &q);
+        t.position_weight = base.position_weight;
+        t.orientation_weight = base.orientation_weight;
+        t
     }
 
     /// Student `id`'s state: `base` (the exercise's) with each ranged value

@@ -306,6 +306,9 @@ for (const backend of BACKENDS) {
       const links = [];
       for (const list of [structural, newtonEuler]) {
         for (const item of list) {
+          // The IK item's target of its own (not the tool's pose at the state, which the
+          // compose panel warns would give the chains at the state away).
+          if (item.kind === "ik") await teacher.evaluate(() => window.littlera.set({ target: { mode: "position", position: [0.2, 0.03, 0.1], rpy: [0, 0, 0] } }, "test"));
           await compose.locator('[data-action="compose-kind"]').selectOption(item.kind);
           for (const p of ["joint", "from", "to", "part", "column", "quantity", "link"]) {
             if (item[p] !== undefined) await compose.locator(`[data-param="${p}"]`).selectOption(item[p]);
@@ -561,6 +564,36 @@ for (const backend of BACKENDS) {
         assert.deepEqual(errors, []);
         await page.close();
       }
+    });
+
+    test("each student's own IK target: shown in the item, drawn from the ID, the same after a reload", logicOnly(backend), async () => {
+      const desc = {
+        title: "IK", arm: "littlera", options: { units: "mm" },
+        items: [{ quantity: { kind: "ik", target: { mode: "position", position: [0.2, 0.03, 0.1] } }, symbolic: false }],
+        variants: { targetJoints: [[-0.2, 0.2], [-0.2, 0.2], [-0.2, 0.2], null, null] },
+      };
+      const url = `${server.url}index.html#exercise=v1.${Buffer.from(JSON.stringify(desc)).toString("base64url")}`;
+      const { page, errors } = await openPage(browser, url);
+      const target = page.locator('#exercise-body li.exercise-item [data-part="item-target"]');
+      await page.waitForFunction(() => /\(.+\) mm/.test(document.querySelector('#exercise-body [data-part="item-target"]')?.textContent ?? ""));
+      assert.equal(await target.textContent(), "Target: the tool at (200.00, 30.00, 100.00) mm.", "no ID: the item's own");
+      const asStudent = async (id) => {
+        const field = page.locator('#exercise-body [data-part="student-id"]');
+        const before = await target.textContent();
+        await field.fill(id);
+        await field.dispatchEvent("change");
+        await page.waitForFunction((b) => document.querySelector('#exercise-body [data-part="item-target"]').textContent !== b, before);
+        return target.textContent();
+      };
+      const a = await asStudent("s1001");
+      const b = await asStudent("s1002");
+      assert.notEqual(a, b);
+      assert.match(a, /^Target: the tool at \(-?[\d.]+, -?[\d.]+, -?[\d.]+\) mm\.$/);
+      await page.reload();
+      await page.waitForFunction(() => window.littlera?.ready);
+      await page.waitForFunction((b) => document.querySelector('#exercise-body [data-part="item-target"]')?.textContent === b, b);
+      assert.deepEqual(errors, []);
+      await page.close();
     });
 
     test("a damaged exercise link says so and leaves the page working", logicOnly(backend), async () => {

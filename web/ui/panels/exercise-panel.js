@@ -154,6 +154,7 @@ export default {
         ctx.local.studentId = id;
         keep(ctx.local);
         applyVariant(ctx).catch((err) => console.error(err));
+        showTargets(root, ctx).catch((err) => console.error(err));
       }
       if (e.target.dataset.part === "hand-in-files") readHandInFiles(e.target, ctx).catch((err) => console.error(err));
       if (e.target.dataset.action === "compose-kind") {
@@ -215,6 +216,7 @@ function buildStudent(root, ctx) {
         <span class="item-status" data-part="item-status"></span>`, { html: true, cls: "item-title" })}
       ${answerForm(t, { id: `${local.id}-${k}`, units, theta, symbols, efforts, label: t("exercise.yourAnswer"),
         buttons: ` <button type="button" data-action="reveal" data-item="${k}">${esc(t("exercise.reveal"))}</button>` })}
+      ${item.quantity.kind === "ik" ? '<p class="readout" data-part="item-target"></p>' : ""}
       <div data-part="revealed"></div>
     </li>`).join("");
   root.innerHTML = `${heading(options.level || 0, esc(local.desc.title || t("exercise.untitled")), { html: true, cls: "exercise-title" })}
@@ -243,7 +245,31 @@ function buildStudent(root, ctx) {
   if (local.studentId) root.querySelector('[data-part="student-id"]').value = local.studentId;
   updateSummary(root, ctx);
   if (local.desc.variants && local.studentId) applyVariant(ctx).catch((err) => console.error(err));
+  showTargets(root, ctx).catch((err) => console.error(err));
   showDone(root, ctx).catch((err) => console.error(err));
+}
+
+/**
+ * Each inverse-kinematics item's target as the student is asked it (their own,
+ * drawn by the core from their ID, where the exercise varies targets), in the
+ * page's units: the tool's position and, by the target's mode, its z axis or
+ * its roll, pitch and yaw.
+ */
+async function showTargets(root, ctx) {
+  const { t, u, local } = ctx;
+  const boxes = root.querySelectorAll('[data-part="item-target"]');
+  if (!boxes.length) return;
+  const { ex } = await exerciseOf(ctx.state.exercise);
+  const length = (x) => (u.si ? fmt(x, 4) : fmt(x * 1000, 2));
+  for (const box of boxes) {
+    const k = Number(box.closest("li[data-item]").dataset.item);
+    const target = ex.target(k, local.studentId || "");
+    if (!target) continue;
+    const orientation = target.mode === "position" ? ""
+      : target.mode === "position+axis" ? t("exercise.targetAxis", { axis: target.axis.map((x) => fmt(x, 4)).join(", ") })
+      : t("exercise.targetRpy", { rpy: target.rpy.map((x) => fmt(u.si ? x : (x * 180) / Math.PI, u.si ? 4 : 2)).join(", "), unit: u.si ? " rad" : "°" });
+    box.textContent = t("exercise.target", { position: target.position.map(length).join(", "), unit: u.si ? "m" : "mm", orientation });
+  }
 }
 
 /**
@@ -320,7 +346,8 @@ async function applyVariant(ctx) {
   const { ex } = await exerciseOf(ctx.state.exercise);
   const s = ex.variant(local.studentId || "");
   local.variant = local.studentId ? s : null;
-  ctx.set({ student: local.studentId || null, q: s.q, qd: s.qd, qdd: s.qdd }, "exercise");
+  // An exercise without a state (its IK targets vary alone) leaves the page's joints as they are.
+  ctx.set({ student: local.studentId || null, ...(s ? { q: s.q, qd: s.qd, qdd: s.qdd } : {}) }, "exercise");
 }
 
 /** The form's symbols as the checker takes them, or none (none typed, or not readable: the checks said so). */
@@ -594,7 +621,7 @@ function updateCompose(root, ctx) {
 
 /** The item the form describes, added to the draft. */
 function addItem(root, ctx) {
-  const { local, state } = ctx;
+  const { t, local, state } = ctx;
   const param = (name) => root.querySelector(`[data-param="${name}"]`);
   const kind = local.kind;
   const quantity = { kind };
@@ -610,10 +637,15 @@ function addItem(root, ctx) {
     quantity.quantity = param("quantity").value;
     quantity.link = Number(param("link").value);
   }
+  let note = "";
   if (kind === "ik") {
-    // The target in the state (the IK panel's), else the tool's pose now.
+    // The target in the state (the IK panel's), else the tool's pose now. The
+    // tool's pose now is the pose at the exercise's state when it takes the
+    // page's: its answer is then that state, printed to the student, and it
+    // gives away the chains at the state; said so.
     const goal = state.target ?? ctx.rules.targetAtTool(state, "position+axis");
     quantity.target = { mode: goal.mode, position: goal.position, rpy: goal.rpy };
+    if (!state.target) note = t("exercise.ikAtTool");
   }
   const item = { quantity, symbolic: kind !== "ik" && param("symbolic").checked };
   const prompt = param("prompt").value.trim();
@@ -621,6 +653,9 @@ function addItem(root, ctx) {
   local.draft.items.push(item);
   param("prompt").value = "";
   updateCompose(root, ctx);
+  const status = root.querySelector('[data-part="compose-status"]');
+  status.textContent = note;
+  status.className = note ? "status warn" : "status";
 }
 
 /** The unit of the state editor's line `k` (q, qd, qdd) in the page's units: "°", "°/s", "rad/s²". */
@@ -693,6 +728,11 @@ function description(root, ctx) {
       q: ctx.model.joints.map((j, i) => (j.type === "revolute"
         ? [Math.max(ctx.limits[i][0], asked.q[i] - d), Math.min(ctx.limits[i][1], asked.q[i] + d)] : null)),
     };
+  }
+  // Each student's own IK targets too: the pose at the item's joint values, each ± the degrees asked.
+  if (vary > 0 && desc.items.some((i) => i.quantity.kind === "ik")) {
+    const d = (vary * Math.PI) / 180;
+    desc.variants = { ...desc.variants, targetJoints: ctx.model.joints.map((j) => (j.type === "revolute" ? [-d, d] : null)) };
   }
   return desc;
 }

@@ -68,7 +68,7 @@ const en = {
   "exercise.handInSaved": "Hand-in saved (a .json file): send it to your instructor.",
   "exercise.handInIntro": "Your hand-in holds every answer as you typed it, checked or not, which items you revealed, your name, your ID and the time. " +
     "Your instructor checks the answers again; the code in the summary is no proof on its own.",
-  "exercise.vary": "Each student's own q: the joints' now, ±",
+  "exercise.vary": "Each student's own q and IK targets: the joints' now, ±",
   "exercise.base": "The kit's address for the link",
   "exercise.classTitle": "A class: variants, hand-ins, the gradebook",
   "exercise.honesty": "What this page can and cannot prevent: a check never shows the kit's value, a revealed item never counts, and an open item's values " +
@@ -123,6 +123,10 @@ const en = {
   "exercise.arm": ({ name, custom }) => `Arm: ${name}${custom ? " (your own model, carried in the link)" : ""}.`,
   "exercise.gradedBox": "Graded: a wrong try never shows the kit's value (untick for practice)",
   "exercise.practiceNote": "Practice: a wrong try shows the kit's value beside yours. Revealing an item is still recorded.",
+  "exercise.target": ({ position, unit, orientation }) => `Target: the tool at (${position}) ${unit}${orientation ? `, ${orientation}` : ""}.`,
+  "exercise.targetAxis": ({ axis }) => `its z axis along (${axis})`,
+  "exercise.targetRpy": ({ rpy, unit }) => `roll, pitch, yaw (${rpy})${unit}`,
+  "exercise.ikAtTool": "This IK target is the tool's pose now. If the exercise's state is this pose, the answer is that state and the chains at it are given away: set another target in the Inverse kinematics panel first.",
   "exercise.withState": "Give the exercise a state (items at the state are checked there)",
   "exercise.stateTitle": "The exercise's state (in the page's units; rates 0 unless you set them)",
   "exercise.state.q": ({ unit }) => `q (${unit})`,

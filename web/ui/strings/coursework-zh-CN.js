@@ -68,7 +68,7 @@ const zh = {
   "exercise.handInSaved": "作业已保存（.json 文件）：请交给老师。",
   "exercise.handInIntro": "作业包含你输入的每个答案（无论是否检查过）、你显示过答案的项、你的姓名、学号和时间。" +
     "老师会重新检查这些答案；小结中的验证码本身不能作为证明。",
-  "exercise.vary": "每个学生自己的 q：当前关节值 ±",
+  "exercise.vary": "每个学生自己的 q 与逆运动学目标：当前关节值 ±",
   "exercise.base": "链接中套件的地址",
   "exercise.classTitle": "全班：变体、作业与成绩册",
   "exercise.honesty": "本页能防止和不能防止的：检查从不显示套件的数值，显示过答案的项从不计分，未完成项的数值在每个面板中隐藏。" +
@@ -122,6 +122,10 @@ const zh = {
   "exercise.arm": ({ name, custom }) => `机械臂：${name}${custom ? "（你自己的模型，随链接传递）" : ""}。`,
   "exercise.gradedBox": "计分：答错时绝不显示本工具的值（取消勾选即为练习）",
   "exercise.practiceNote": "练习：答错时会在你的答案旁显示本工具的值。显示答案仍会被记录。",
+  "exercise.target": ({ position, unit, orientation }) => `目标：工具位于 (${position}) ${unit}${orientation ? `，${orientation}` : ""}。`,
+  "exercise.targetAxis": ({ axis }) => `其 z 轴沿 (${axis})`,
+  "exercise.targetRpy": ({ rpy, unit }) => `滚转、俯仰、偏航 (${rpy})${unit}`,
+  "exercise.ikAtTool": "此逆运动学目标是工具当前的位姿。若练习的状态就是此位姿，答案即该状态，且该状态下的变换链会被泄露：请先在逆运动学面板中设定另一个目标。",
   "exercise.withState": "给练习一个状态（“在该状态下”的项在此检查）",
   "exercise.stateTitle": "练习的状态（页面的单位；除非你设置，速度和加速度为 0）",
   "exercise.state.q": ({ unit }) => `q（${unit}）`,
