@@ -17,6 +17,7 @@
 import { esc, sub, sup } from "../format.js";
 import { extraRobot } from "../extra.js";
 import { DOCUMENT, answerForm, errorHtml, fillForm, readForm, reportHtml, saveForm } from "./check-form.js";
+import { decodeExercise } from "./exercise-items.js";
 import { stepGroup } from "./rne.js";
 
 let boxes = 0; // ids for the labels of every box on the page
@@ -195,8 +196,9 @@ async function check(root, ctx) {
   try {
     const { text, options } = readForm(box);
     if (ctx.local.atState) options.state = { q: ctx.state.q, qd: ctx.state.qd, qdd: ctx.state.qdd };
-    // With an exercise open, the page's boxes follow its rule: right or wrong, never the kit's value.
-    if (ctx.state.exercise) options.withhold = true;
+    // With a graded exercise open, the page's boxes follow its rule: right or
+    // wrong, never the kit's value (a practice exercise's show it, as its items do).
+    if (ctx.state.exercise) options.withhold = graded(ctx.state.exercise);
     const robot = await extraRobot(ctx.robot.toJson());
     html = reportHtml(robot.check(c.quantity, text, options), ctx.t);
   } catch (e) {
@@ -206,4 +208,13 @@ async function check(root, ctx) {
   ctx.local.forms[key] = saveForm(box);
   if (box.dataset.key === key) out.innerHTML = html;
   root.dispatchEvent(new CustomEvent("littlera-checked", { bubbles: true, composed: true, detail: { key } }));
+}
+
+/** Whether the exercise of link code `code` is graded (unless it says `graded: false`; a damaged link counts as graded). */
+function graded(code) {
+  try {
+    return decodeExercise(code).graded !== false;
+  } catch {
+    return true;
+  }
 }
