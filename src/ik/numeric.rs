@@ -627,7 +627,7 @@ impl<'a> Problem<'a> {
                 w.a[i * n + i] += lambda;
                 w.step[i] = rhs;
             }
-            if !ldl_solve(&mut w.a, &mut w.step, n) {
+            if !crate::linalg::ldl_solve(&mut w.a, &mut w.step, n) {
                 return None;
             }
             let mut clamped = false;
@@ -836,58 +836,4 @@ impl<'a> Problem<'a> {
 #[inline]
 fn dot6(a: &[f64; 6], b: &[f64; 6]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5]
-}
-
-/// Solves `A x = b` for a symmetric positive definite `A` (row-major `n x n`; its
-/// lower triangle is overwritten) by `A = L D L^T` (Golub & Van Loan 2013,
-/// sections 4.1-4.2): no square roots, and one division per column (the
-/// reciprocals of `D` are kept). The 6 x 6 solve is a large part of an iteration,
-/// and this one made the Panda's solves a quarter faster than `crate::linalg`'s
-/// Cholesky factor with its two triangular solves, which divide at every row.
-/// Returns `false` if `A` is not positive definite.
-fn ldl_solve(a: &mut [f64; MAX_SQUARE], b: &mut [f64; MAX_DOF], n: usize) -> bool {
-    let n = n.min(MAX_DOF);
-    let mut d = [0.0; MAX_DOF];
-    let mut inv = [0.0; MAX_DOF];
-    let mut v = [0.0; MAX_DOF];
-    for j in 0..n {
-        // D_j = A_jj - sum_k L_jk^2 D_k, with v_k = L_jk D_k.
-        let mut dj = a[j * n + j];
-        for k in 0..j {
-            v[k] = a[j * n + k] * d[k];
-            dj -= a[j * n + k] * v[k];
-        }
-        if !(dj > 0.0 && dj.is_finite()) {
-            return false;
-        }
-        d[j] = dj;
-        inv[j] = 1.0 / dj;
-        // L_ij = (A_ij - sum_k L_ik v_k) / D_j.
-        for i in j + 1..n {
-            let mut t = a[i * n + j];
-            for k in 0..j {
-                t -= a[i * n + k] * v[k];
-            }
-            a[i * n + j] = t * inv[j];
-        }
-    }
-    // L y = b, z = D^-1 y, L^T x = z.
-    for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= a[i * n + k] * b[k];
-        }
-        b[i] = s;
-    }
-    for i in 0..n {
-        b[i] *= inv[i];
-    }
-    for i in (0..n).rev() {
-        let mut s = b[i];
-        for k in i + 1..n {
-            s -= a[k * n + i] * b[k];
-        }
-        b[i] = s;
-    }
-    true
 }

@@ -322,8 +322,12 @@ fn general_ranks(model: &Model, data: &mut Data, mode: TargetMode, reach: f64) -
         let n = model.dof();
         let rank = |w: [f64; 6]| w.iter().take_while(|&&x| x > RANK_TOLERANCE * w[0]).count();
         ranks = (
-            ranks.0.max(rank(singular_values(&rows[..3 * n], 3, n))),
-            ranks.1.max(rank(singular_values(&rows[..m * n], m, n))),
+            ranks
+                .0
+                .max(rank(linalg::singular_values(&rows[..3 * n], 3, n))),
+            ranks
+                .1
+                .max(rank(linalg::singular_values(&rows[..m * n], m, n))),
         );
     }
     ranks
@@ -511,20 +515,6 @@ impl Priority {
     }
 }
 
-/// The singular values of `a` (`m x n`, `m <= 6`), descending, zero-padded to 6.
-fn singular_values(a: &[f64], m: usize, n: usize) -> [f64; 6] {
-    let mut g = [0.0; MAX_SQUARE];
-    let size = linalg::gram(a, m, n, &mut g);
-    let mut values = [0.0; MAX_DOF];
-    let mut vectors = [0.0; MAX_SQUARE];
-    linalg::symmetric_eigen(&mut g[..size * size], size, &mut values, &mut vectors);
-    let mut out = [0.0; 6];
-    for k in 0..size.min(6) {
-        out[k] = values[k].max(0.0).sqrt();
-    }
-    out
-}
-
 /// The product of the `rank` largest singular values of `a` (`m x n`): with
 /// every one of them, `sqrt(det(A A^T))` (or `A^T A`), Yoshikawa's measure.
 fn manipulability(a: &[f64], m: usize, n: usize, rank: usize) -> f64 {
@@ -535,7 +525,7 @@ fn manipulability(a: &[f64], m: usize, n: usize, rank: usize) -> f64 {
             .max(0.0)
             .sqrt()
     } else {
-        singular_values(a, m, n)[..rank].iter().product()
+        linalg::singular_values(a, m, n)[..rank].iter().product()
     }
 }
 

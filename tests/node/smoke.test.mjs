@@ -38,6 +38,10 @@ const arm = Robot.preset("littlera");
 
 test("presets and the arm's description", () => {
   assert.deepEqual(Robot.presets(), ["littlera", "puma560", "stanford", "ur5e", "panda", "planar2r", "craig2r", "so101"]);
+  // The core's model ranges, which the page's D-H grid checks a cell against
+  // (src/model/validate.rs); a length of 1 km is the most a model takes.
+  assert.deepEqual(Robot.modelLimits(), { length: 1e3, angle: 1e3, mass: 1e6, minMass: 1e-6, inertia: 1e9, gravity: 1e3, drive: 1e9 });
+  assert.throws(() => Robot.fromJson(JSON.stringify({ ...JSON.parse(arm.toJson()), joints: JSON.parse(arm.toJson()).joints.map((j, k) => (k === 1 ? { ...j, a: 1001 } : j)) })), /joints\[1\]\.a/);
   assert.equal(arm.name, "littlera");
   assert.equal(arm.dof, 5);
   const limits = arm.limits();

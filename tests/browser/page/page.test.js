@@ -637,7 +637,7 @@ for (const backend of BACKENDS) {
       await a.fill("1e9");
       await a.press("Enter");
       assert.match(await page.locator('[data-place="joints[1].a"] + .cell-message').textContent(),
-        /^joints\[1\]\.a: 1e9 mm is outside −100000 to 100000 mm/);
+        /^joints\[1\]\.a: 1e9 mm is outside −1000000 to 1000000 mm/);
       assert.equal(await page.evaluate(() => window.littlera.state.model), "littlera", "not applied");
       // A limit typed in degrees is reported in degrees.
       const lower = page.locator('[data-place="joints[0].lower"]');

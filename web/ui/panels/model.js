@@ -15,21 +15,17 @@ import { transformCells } from "./dh.js";
 import { listenUrdf, urdfSection } from "../urdf-section.js";
 
 const INERTIA = ["ixx", "iyy", "izz", "ixy", "ixz", "iyz"];
-/** The largest length a cell takes: 100 m (an arm, not a crane). */
-const MAX_LENGTH = 100;
-/** The largest mass, kg, and inertia entry, kg m². */
-const MAX_MASS = 1e5;
-const MAX_INERTIA = 1e5;
 
 const toSi = (u, kind, x) => ({ angle: u.fromAng, length: u.fromLen, inertia: u.fromInert }[kind] || ((v) => v))(x);
 const fromSi = (u, kind, x) => ({ angle: u.ang, length: u.len, inertia: u.inert }[kind] || ((v) => v))(x);
 const digits = (u, kind) => (kind === "inertia" ? (u.si ? 10 : 4) : kind === "mass" ? 4 : u.si ? 6 : 3);
 
-/** The range a cell's value must lie in (SI), or null. */
-function rangeOf(kind) {
-  if (kind === "length") return [-MAX_LENGTH, MAX_LENGTH];
-  if (kind === "mass") return [-Infinity, MAX_MASS]; // a mass <= 0 is the core's to refuse
-  if (kind === "inertia") return [-MAX_INERTIA, MAX_INERTIA];
+/** The range a cell's value must lie in (SI), or null: the core's own (Robot.modelLimits). */
+function rangeOf(ctx, kind) {
+  const limits = ctx.Robot.modelLimits();
+  if (kind === "length") return [-limits.length, limits.length];
+  if (kind === "mass") return [-Infinity, limits.mass]; // a mass <= 0 is the core's to refuse
+  if (kind === "inertia") return [-limits.inertia, limits.inertia];
   return null;
 }
 
@@ -172,7 +168,7 @@ function gridModel(root, ctx) {
     } else {
       const x = parseNumber(cell.value);
       const kind = cell.dataset.kind;
-      const range = rangeOf(kind);
+      const range = rangeOf(ctx, kind);
       if (x !== null && range && (toSi(u, kind, x) < range[0] || toSi(u, kind, x) > range[1])) {
         const [lo, hi] = range.map((r) => (Number.isFinite(r) ? fmt(fromSi(u, kind, r), 0) : "…"));
         problems.push(`${place}: ${t("model.outOfRange", { value: cell.value, lo, hi, unit: unitOf(u, kind) })}`);
@@ -397,7 +393,7 @@ function readBase(root, ctx, model, problems) {
       continue;
     }
     const si = toSi(ctx.u, c.dataset.kind, x);
-    const range = rangeOf(c.dataset.kind);
+    const range = rangeOf(ctx, c.dataset.kind);
     if (range && (si < range[0] || si > range[1])) {
       const [lo, hi] = range.map((r) => fmt(fromSi(ctx.u, c.dataset.kind, r), 0));
       problems.push(`${c.dataset.base}: ${ctx.t("model.outOfRange", { value: c.value, lo, hi, unit: unitOf(ctx.u, c.dataset.kind) })}`);
