@@ -28,14 +28,9 @@ use littlera::{Data, Model};
 use serde_json::{json, Value};
 
 const DEG: f64 = PI / 180.0;
-/// The Control panel's integration step and the spacing of its samples, s.
-const STEP: f64 = 1e-3;
-const OUTPUT_STEP: f64 = 5e-3;
-/// How long its runs go on after the reference ends, s.
-const SETTLE: f64 = 0.5;
-/// The wall the panel puts in: N/m and N s/m.
-const WALL_STIFFNESS: f64 = 2e3;
-const WALL_DAMPING: f64 = 20.0;
+// The Control panel's run, as the core makes it for the panel (page_state::control):
+// its step, sample spacing, settling time and wall.
+use littlera::page_state::control::{self as panel, OUTPUT_STEP, SETTLE, STEP, WALL_STIFFNESS};
 
 fn rad(q_deg: &[f64]) -> Vec<f64> {
     q_deg.iter().map(|x| x * DEG).collect()
@@ -84,27 +79,26 @@ fn torque_against_inverse_dynamics(arm: &Model, reference: &Reference, run: &Sim
         .fold(0.0, f64::max)
 }
 
-/// The Control panel's spec for `controller` along the quintic (`specOf`).
-fn panel_spec(controller: Controller, from: &[f64], to: &[f64], duration: f64) -> Spec {
-    let mut spec = Spec::new(controller);
-    spec.reference = quintic(from, to, duration);
-    spec.duration = Some(duration + SETTLE);
-    spec.output_step = Some(OUTPUT_STEP);
-    spec.integrator = littlera::simulation::Integrator::Rk4 { step: STEP };
+/// The Control panel's spec along the quintic (`page_state::Control::spec`, what
+/// `arm.simulateControl` runs), with `controller` in place of the panel's choice
+/// (the lesson also runs gains the panel does not offer).
+fn panel_spec(
+    arm: &Model,
+    controller: Controller,
+    from: &[f64],
+    to: &[f64],
+    duration: f64,
+) -> Spec {
+    let choices = littlera::page_state::Control::default();
+    let mut spec = choices.spec(arm, &quintic(from, to, duration), (from, to), duration);
+    spec.controller = controller;
     spec
 }
 
-/// The panel's wall: through the point half way from the start's tool point to the
-/// end's, facing the start.
+/// The panel's wall (`page_state::control::wall`): half way from the start's tool
+/// point to the end's, facing the start.
 fn panel_wall(arm: &Model, from: &[f64], to: &[f64]) -> Wall {
-    let a = tool_pose(arm, from).translation;
-    let b = tool_pose(arm, to).translation;
-    Wall {
-        point: a + 0.5 * (b - a),
-        normal: -(b - a).normalize(),
-        stiffness: WALL_STIFFNESS,
-        damping: WALL_DAMPING,
-    }
+    panel::wall(arm, from, to).expect("the ends' tool points differ")
 }
 
 fn run(arm: &Model, spec: &Spec) -> Simulation {
@@ -113,49 +107,22 @@ fn run(arm: &Model, spec: &Spec) -> Simulation {
     r
 }
 
-/// Per joint, the largest |x| of a series over the samples from `from` on.
-fn worst_per_joint(r: &Simulation, series: &[f64], from: usize) -> Vec<f64> {
-    (0..r.dof)
-        .map(|i| {
-            (from..r.len())
-                .map(|k| r.row(series, k)[i].abs())
-                .fold(0.0, f64::max)
-        })
-        .collect()
-}
-
-/// What a run's status line and table show, and more: the worst |error| over every
-/// joint and sample (the status line's number), per joint, when, and the last row.
+/// What a run's status line and table show (`Simulation::summary`, the panel's
+/// own), and more: the last row, the warnings and the events.
 fn summary(r: &Simulation) -> Value {
-    let per_joint = worst_per_joint(r, &r.error, 0);
-    let (j, worst) = per_joint
-        .iter()
-        .copied()
-        .enumerate()
-        .max_by(|a, b| a.1.total_cmp(&b.1))
-        .expect("joints");
-    let k_worst = (0..r.len())
-        .max_by(|a, b| {
-            r.row(&r.error, *a)[j]
-                .abs()
-                .total_cmp(&r.row(&r.error, *b)[j].abs())
-        })
-        .expect("samples");
+    let s = r.summary();
     let last = r.len() - 1;
-    let contact = (0..r.len())
-        .map(|k| DVec3::from_slice(&r.contact_force[3 * k..3 * k + 3]).length())
-        .fold(0.0, f64::max);
     json!({
-        "worst": worst,
-        "worst_joint": j + 1,
-        "worst_t": r.t[k_worst],
-        "worst_per_joint": per_joint,
-        "final_error": r.row(&r.error, last),
+        "worst": s.worst.value,
+        "worst_joint": s.worst.joint + 1,
+        "worst_t": s.worst.t,
+        "worst_per_joint": s.worst_error,
+        "final_error": s.final_error,
         "final_q": r.row(&r.q, last),
-        "tau_worst": worst_per_joint(r, &r.tau_commanded, 0),
-        "max_contact": contact,
-        "samples": r.len(),
-        "t_end": r.t[last],
+        "tau_worst": s.worst_tau_commanded,
+        "max_contact": s.max_contact,
+        "samples": s.samples,
+        "t_end": s.t_end,
         "warnings": r.warnings.iter().map(|w| w.message.clone()).collect::<Vec<_>>(),
         "events": r.events.iter().map(|e| e.message(None)).collect::<Vec<_>>(),
     })
@@ -264,6 +231,7 @@ fn wall_push(
         ..panel_wall(arm, from, to)
     };
     let mut s = panel_spec(
+        arm,
         Controller::Impedance(Impedance {
             natural_frequency: wn,
             damping: 1.0,
@@ -334,7 +302,7 @@ fn main() {
     let kd_pd: Vec<f64> = diag.iter().map(|m| 2.0 * wn * m).collect();
     let m_end = mass(&arm, &to);
 
-    let spec = |c: Controller| panel_spec(c, &from, &to, duration);
+    let spec = |c: Controller| panel_spec(&arm, c, &from, &to, duration);
     let longer = |c: Controller| {
         let mut s = spec(c);
         s.duration = Some(duration + 5.0);

@@ -862,3 +862,86 @@ fn a_short_reference_holds_its_last_sample() {
         "the reference's tool",
     );
 }
+
+/// The Control panel's run is the core's (`page_state::Control::run_spec`, what
+/// `arm.simulateControl` and lesson 5 run): RK4 at 1 ms, samples every 5 ms, 0.5 s
+/// after a quintic moving joints 2 and 3 by 30° in 1.5 s; with the wall, a plane
+/// half way between the ends' tool points facing the start. Its `summary()` is the
+/// series' own extremes: the worst error is the largest |q_r - q|, the final row
+/// the last, the contact force's peak the largest |F|.
+#[test]
+fn the_control_panels_run_and_its_summary() {
+    use littlera::page_state::control::{self, Control};
+    let arm = preset("littlera").unwrap();
+    let home = vec![0.0, 0.3, -0.4, 0.2, 0.0];
+    let choices = Control::default();
+    let spec = choices.run_spec(&arm, None, &home).unwrap();
+    assert_eq!(spec.duration, Some(2.0));
+    assert_eq!(spec.output_step, Some(control::OUTPUT_STEP));
+    assert!(spec.wall.is_none() && spec.payload.is_none());
+    let run = simulate(&arm, &spec).unwrap();
+    assert!(run.completed);
+    let s = run.summary();
+    assert_eq!(s.samples, run.len());
+    assert_close(s.t_end, 2.0, 1e-12, "t_end");
+    let n = arm.dof();
+    let mut worst = 0.0f64;
+    for k in 0..run.len() {
+        for e in run.row(&run.error, k) {
+            worst = worst.max(e.abs());
+        }
+    }
+    assert_eq!(s.worst.value, worst);
+    assert_eq!(s.worst.value, s.worst_error[s.worst.joint]);
+    assert!(
+        worst > 0.0 && worst < 1e-3,
+        "computed torque with the exact model: {worst} rad"
+    );
+    assert_eq!(s.final_error, run.row(&run.error, run.len() - 1));
+    assert_eq!(s.max_contact, 0.0, "no wall");
+    // The reference ends where the default move takes joints 2 and 3.
+    let end = run.row(&run.q, run.len() - 1);
+    let sixth = std::f64::consts::PI / 6.0;
+    let want = [0.0, 0.3 + sixth, -0.4 - sixth, 0.2, 0.0];
+    for i in 0..n {
+        let reference = end[i] + s.final_error[i];
+        assert_close(reference, want[i], 1e-9, &format!("q_r[{i}] at the end"));
+    }
+    // With the wall and impedance control: the wall half way, facing the start, pushed on.
+    let pushing = Control {
+        controller: "impedance".into(),
+        wall: true,
+        ..Control::default()
+    };
+    let spec = pushing.run_spec(&arm, None, &home).unwrap();
+    let wall = spec.wall.expect("a wall");
+    let a = tool_pose(&arm, &home).translation;
+    let b = tool_pose(&arm, &want).translation;
+    assert_close(
+        (wall.point - (a + b) / 2.0).length(),
+        0.0,
+        1e-12,
+        "half way",
+    );
+    assert_close(
+        wall.normal.dot((a - b).normalize()),
+        1.0,
+        1e-12,
+        "facing the start",
+    );
+    assert_eq!(
+        (wall.stiffness, wall.damping),
+        (control::WALL_STIFFNESS, control::WALL_DAMPING)
+    );
+    let run = simulate(&arm, &spec).unwrap();
+    let s = run.summary();
+    let (mut peak, mut when) = (0.0f64, 0.0);
+    for k in 0..run.len() {
+        let f = DVec3::from_slice(&run.contact_force[3 * k..3 * k + 3]).length();
+        if f > peak {
+            (peak, when) = (f, run.t[k]);
+        }
+    }
+    assert!(peak > 0.1, "the tool pushes on the wall: {peak} N");
+    assert_eq!((s.max_contact, s.max_contact_t), (peak, when));
+}

@@ -151,6 +151,45 @@ impl Robot {
         answer(&run, &spec, &self.model)
     }
 
+    /// The Control panel's run (`page_state::Control::run_spec`): the panel's
+    /// choices `control` (`{ controller, naturalFrequency, damping, payload, wall,
+    /// controlRate }`, the state's `control`), along the page's motion `motion` (the
+    /// state's, or `null` for the default move from `home`, the joints the panel
+    /// started from), simulated as [`Robot::simulate`] does. Its `summary` is
+    /// what the panel's table and status line show; `wall` the wall it put in.
+    #[wasm_bindgen(js_name = simulateControl, unchecked_return_type = "Simulation")]
+    pub fn simulate_control(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "object")] control: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "object | null")] motion: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "JointValues")] home: JsValue,
+    ) -> Result<JsValue, Error> {
+        let mut control: crate::page_state::Control =
+            serde_wasm_bindgen::from_value(control).map_err(|e| fail(format!("control: {e}")))?;
+        control.fit().map_err(fail)?;
+        let motion: Option<crate::page_state::Motion> = if motion.is_null() || motion.is_undefined()
+        {
+            None
+        } else {
+            let mut m: crate::page_state::Motion =
+                serde_wasm_bindgen::from_value(motion).map_err(|e| fail(format!("motion: {e}")))?;
+            m.fit(&self.model)
+                .map_err(|e| fail(format!("motion: {e}")))?;
+            Some(m)
+        };
+        let home = joint_vector(&self.model, "home", JOINT_VALUES, &home)?;
+        let spec = control
+            .run_spec(&self.model, motion.as_ref(), &home)
+            .map_err(fail)?;
+        let run = simulate(&self.model, &spec).map_err(fail)?;
+        for (key, series) in series(&run) {
+            finite("simulateControl", series.iter().copied(), |i| {
+                format!("{key}[{i}]")
+            })?;
+        }
+        answer(&run, &spec, &self.model)
+    }
+
     /// Statics (Craig 5.9): the joint torques `tau = J^T F` that let the tool
     /// exert `wrench` on its environment at `q`, gravity aside. The same as
     /// `rne(q, 0, 0, { tipWrench })` less `gravity(q)`. `wrench.frame` is "tool"
@@ -714,6 +753,10 @@ struct Header<'a> {
     rejected_steps: usize,
     evaluations: usize,
     completed: bool,
+    /// The run summed up (`Simulation::summary`): what the Control panel shows.
+    summary: crate::simulation::Summary,
+    /// The wall, if the spec has one: its point and its normal (base frame).
+    wall: Option<[f64; 6]>,
 }
 
 /// The answer object: the series as `Float64Array`s, the rest plain values.
@@ -762,6 +805,11 @@ fn answer(run: &Simulation, spec: &Spec, model: &Model) -> Result<JsValue, Error
         rejected_steps: run.rejected_steps,
         evaluations: run.evaluations,
         completed: run.completed,
+        summary: run.summary(),
+        wall: spec.wall.map(|w| {
+            let n = w.normal.normalize();
+            [w.point.x, w.point.y, w.point.z, n.x, n.y, n.z]
+        }),
     };
     let header = serde_json::to_string(&header)
         .map_err(|_| fail("internal error while writing the simulation"))?;

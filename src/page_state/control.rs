@@ -11,7 +11,11 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::numbers;
+use super::{numbers, Motion};
+use crate::kinematics::tool_pose;
+use crate::model::Model;
+use crate::simulation::{Controller, Gains, Impedance, Integrator, Payload, Reference, Spec, Wall};
+use crate::trajectory::{Motion as Plan, Spec as PlanSpec};
 
 /// The controllers the panel offers (the API's `controller.kind`): hybrid
 /// control needs a planar arm on a wall of its own, so it is the API's only.
@@ -25,6 +29,19 @@ pub const DAMPINGS: (f64, f64) = (0.0, 10.0);
 pub const PAYLOADS: (f64, f64) = (0.0, 100.0);
 /// The control rates, Hz (0: continuous control).
 pub const RATES: (f64, f64) = (0.0, 1e5);
+
+/// The run's integration step (RK4), s.
+pub const STEP: f64 = 1e-3;
+/// The spacing of its recorded samples, s.
+pub const OUTPUT_STEP: f64 = 5e-3;
+/// How long a run goes on after its reference ends, s.
+pub const SETTLE: f64 = 0.5;
+/// The wall the panel puts in: its stiffness, N/m, and damping, N s/m.
+pub const WALL_STIFFNESS: f64 = 2e3;
+/// See [`WALL_STIFFNESS`].
+pub const WALL_DAMPING: f64 = 20.0;
+/// How far the default reference moves joints 2 and 3, rad (30°), and in how long, s.
+pub const DEFAULT_MOVE: (f64, f64) = (std::f64::consts::PI / 6.0, 1.5);
 
 /// The Control panel's choices.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -100,6 +117,136 @@ impl Control {
         clamp("time", &mut self.time, (0.0, 1e6), 0.0);
         Ok(problems)
     }
+
+    /// The controller of the choices: gains from the natural frequency and the
+    /// damping ratio (see `simulation::control::gains`).
+    #[must_use]
+    pub fn controller(&self) -> Controller {
+        let gains = Gains::Frequency {
+            natural_frequency: self.natural_frequency,
+            damping: self.damping,
+        };
+        match self.controller.as_str() {
+            "pd" => Controller::Pd(gains),
+            "pd-gravity" => Controller::PdGravity(gains),
+            "impedance" => Controller::Impedance(Impedance {
+                natural_frequency: self.natural_frequency,
+                damping: self.damping,
+                ..Impedance::default()
+            }),
+            "none" => Controller::None,
+            _ => Controller::ComputedTorque(gains),
+        }
+    }
+
+    /// The Control panel's run on `model`: its controller along `reference`
+    /// ([`reference`]), RK4 at [`STEP`], samples every [`OUTPUT_STEP`], [`SETTLE`]
+    /// after the reference ends; the payload the controller's model lacks; the
+    /// control rate; and with the wall, [`wall`] between the reference's ends.
+    #[must_use]
+    pub fn spec(
+        &self,
+        model: &Model,
+        reference: &Reference,
+        ends: (&[f64], &[f64]),
+        duration: f64,
+    ) -> Spec {
+        let mut spec = Spec::new(self.controller());
+        spec.reference = reference.clone();
+        spec.duration = Some(duration + SETTLE);
+        spec.integrator = Integrator::Rk4 { step: STEP };
+        spec.output_step = Some(OUTPUT_STEP);
+        if self.payload > 0.0 {
+            spec.payload = Some(Payload {
+                mass: self.payload,
+                com: glam::DVec3::ZERO,
+            });
+        }
+        if self.control_rate > 0.0 {
+            spec.control_rate = Some(self.control_rate);
+        }
+        if self.wall {
+            spec.wall = wall(model, ends.0, ends.1);
+        }
+        spec
+    }
+
+    /// [`Control::spec`] along the page's motion, if there is one, else the
+    /// default move from `home` ([`reference`]).
+    pub fn run_spec(
+        &self,
+        model: &Model,
+        motion: Option<&Motion>,
+        home: &[f64],
+    ) -> Result<Spec, String> {
+        let (reference, from, to, duration) = reference(model, motion, home)?;
+        Ok(self.spec(model, &reference, (&from, &to), duration))
+    }
+}
+
+/// What the Control panel follows: the Motion panel's motion (`state.motion`),
+/// else a quintic from `home` moving joints 2 and 3 by [`DEFAULT_MOVE`] (within
+/// their limits); with its start, end and duration.
+pub fn reference(
+    model: &Model,
+    motion: Option<&Motion>,
+    home: &[f64],
+) -> Result<(Reference, Vec<f64>, Vec<f64>, f64), String> {
+    if home.len() != model.dof() {
+        return Err(format!(
+            "home: {} entries but {} has {} joints",
+            home.len(),
+            model.name,
+            model.dof()
+        ));
+    }
+    let (from, to, plan) = match motion {
+        Some(m) => (m.from.clone(), m.to.clone(), m.spec(model)),
+        None => {
+            let (angle, duration) = DEFAULT_MOVE;
+            let to: Vec<f64> = home
+                .iter()
+                .zip(&model.joints)
+                .enumerate()
+                .map(|(i, (&x, j))| {
+                    let step = match i {
+                        1 => angle,
+                        2 => -angle,
+                        _ => 0.0,
+                    };
+                    (x + step).clamp(j.lower, j.upper)
+                })
+                .collect();
+            let plan = PlanSpec::new(Plan::Quintic {
+                from: home.to_vec(),
+                to: to.clone(),
+                duration,
+                from_velocity: None,
+                to_velocity: None,
+                from_acceleration: None,
+                to_acceleration: None,
+            });
+            (home.to_vec(), to, plan)
+        }
+    };
+    let duration = motion.map_or(DEFAULT_MOVE.1, |m| m.duration);
+    Ok((Reference::Trajectory(Box::new(plan)), from, to, duration))
+}
+
+/// The panel's wall: through the point half way from `from`'s tool point to
+/// `to`'s, facing `from`'s (so a controller following the reference pushes into
+/// it); none if the two points coincide.
+#[must_use]
+pub fn wall(model: &Model, from: &[f64], to: &[f64]) -> Option<Wall> {
+    let a = tool_pose(model, from).translation;
+    let b = tool_pose(model, to).translation;
+    let d = b - a;
+    (d.length() > 1e-6).then(|| Wall {
+        point: a + 0.5 * d,
+        normal: -d.normalize(),
+        stiffness: WALL_STIFFNESS,
+        damping: WALL_DAMPING,
+    })
 }
 
 /// The link's text (see the module's doc).

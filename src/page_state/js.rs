@@ -106,6 +106,20 @@ impl StateRules {
         })
     }
 
+    /// The Control panel's run, as the core makes it (`page_state::control`):
+    /// `{ step, outputStep, settle, moveAngle, moveDuration }` (s, rad), for the
+    /// panel's words and its time slider before a run.
+    #[wasm_bindgen(js_name = controlRun)]
+    pub fn control_run() -> Result<JsValue, JsError> {
+        use super::control as c;
+        let v = serde_json::json!({
+            "step": c::STEP, "outputStep": c::OUTPUT_STEP, "settle": c::SETTLE,
+            "moveAngle": c::DEFAULT_MOVE.0, "moveDuration": c::DEFAULT_MOVE.1,
+        });
+        v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+            .map_err(|e| JsError::new(&e.to_string()))
+    }
+
     /// The default state for this arm.
     pub fn defaults(&self) -> Result<JsValue, JsError> {
         to_js(&PageState::new(&self.name, &self.model))

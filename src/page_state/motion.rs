@@ -19,7 +19,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::{from_display, numbers, to_display, Units};
+use crate::kinematics::tool_pose;
 use crate::model::{JointType, Model};
+use crate::trajectory::{Motion as Plan, Pose, Spec as PlanSpec};
 
 /// The kinds the timeline plans: the API's names (`arm.trajectory`'s `kind`).
 pub const KINDS: [&str; 4] = ["quintic", "cubic", "lspb", "line"];
@@ -52,6 +54,50 @@ pub struct Motion {
 }
 
 impl Motion {
+    /// What `arm.trajectory` plans for the motion on `model` (the default number of
+    /// samples): the kind between the two joint vectors, a line to the tool's pose
+    /// at `to` (Craig 7.5), an LSPB of the duration alone.
+    #[must_use]
+    pub fn spec(&self, model: &Model) -> PlanSpec {
+        let (from, to, duration) = (self.from.clone(), self.to.clone(), self.duration);
+        PlanSpec::new(match self.kind.as_str() {
+            "cubic" => Plan::Cubic {
+                from,
+                to,
+                duration,
+                from_velocity: None,
+                to_velocity: None,
+            },
+            "lspb" => Plan::Lspb {
+                from,
+                to,
+                velocity: None,
+                acceleration: None,
+                duration: Some(duration),
+            },
+            "line" => {
+                let end = tool_pose(model, &to);
+                Plan::Line {
+                    from,
+                    to: Pose {
+                        position: end.translation,
+                        rotation: Some(end.matrix3),
+                    },
+                    duration,
+                }
+            }
+            _ => Plan::Quintic {
+                from,
+                to,
+                duration,
+                from_velocity: None,
+                to_velocity: None,
+                from_acceleration: None,
+                to_acceleration: None,
+            },
+        })
+    }
+
     /// Makes the motion fit `model` and says what it changed; `Err` when it
     /// cannot fit (an unknown kind, ends of the wrong length or not finite, a
     /// duration out of range): the state drops it.

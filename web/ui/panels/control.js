@@ -25,66 +25,12 @@ import { play, sampleAt, stop } from "../playback.js";
 
 const CONTROLLERS = ["none", "pd", "pd-gravity", "computed-torque", "impedance"];
 const DEFAULT = { controller: "computed-torque", naturalFrequency: 20, damping: 1, payload: 0, wall: false, controlRate: 0, time: 0 };
-/** The simulation's integration step and the spacing of its recorded samples, s. */
-const STEP = 1e-3;
-const OUTPUT_STEP = 5e-3;
-/** How long the run goes on after the reference ends, s. */
-const SETTLE = 0.5;
 
 /** The choices now: the state's, else the defaults. */
 const choicesOf = (ctx) => ({ ...DEFAULT, ...(ctx.state.control || {}) });
 
-/** The reference: the Motion panel's motion, else a quintic from `home`. */
-function referenceOf(ctx, home) {
-  const m = ctx.state.motion;
-  if (m) return { kind: m.kind, from: m.from, to: m.to, duration: m.duration };
-  const to = home.map((x, i) => {
-    const step = i === 1 ? Math.PI / 6 : i === 2 ? -Math.PI / 6 : 0;
-    const [lo, hi] = ctx.limits[i];
-    return Math.min(hi, Math.max(lo, x + step));
-  });
-  return { kind: "quintic", from: home, to, duration: 1.5 };
-}
-
-/** The tool origin of `q` (base frame, m), by the page's own Robot. */
-function toolAt(ctx, q) {
-  const T = ctx.robot.fk(q).tool;
-  return [T[3], T[7], T[11]];
-}
-
-/**
- * The spec of a run: the choices, the reference and, with a wall, a plane half
- * way from the start's tool point to the end's, facing the start (so the
- * impedance controller pushes into it).
- */
-export function specOf(ctx, choices, reference) {
-  const c = choices;
-  const controller = { kind: c.controller };
-  if (c.controller !== "none") {
-    controller.naturalFrequency = c.naturalFrequency;
-    controller.damping = c.damping;
-  }
-  const spec = { controller, reference, duration: reference.duration + SETTLE, step: STEP, outputStep: OUTPUT_STEP };
-  if (c.payload > 0) spec.payload = c.payload;
-  if (c.controlRate > 0) spec.controlRate = c.controlRate;
-  if (c.wall) {
-    const a = toolAt(ctx, reference.from);
-    const b = toolAt(ctx, reference.to);
-    const d = b.map((x, i) => x - a[i]);
-    const len = Math.hypot(...d);
-    if (len > 1e-6) {
-      spec.wall = { point: a.map((x, i) => x + 0.5 * d[i]), normal: d.map((x) => -x / len), stiffness: 2e3, damping: 20 };
-    }
-  }
-  return spec;
-}
-
-/** Per joint: the largest |value| of a row-major series over the samples. */
-function worst(series, n) {
-  const out = new Array(n).fill(0);
-  for (let k = 0; k < series.length; k++) out[k % n] = Math.max(out[k % n], Math.abs(series[k]));
-  return out;
-}
+/** The core's run of the panel (page_state::control): its step, sample spacing and default move. */
+const runRules = (ctx) => ctx.rules.constructor.controlRun();
 
 /** A number as shown: small ones (a tracking error of 1e-7) in powers of ten,
  * below 1e-12 (rounding) as 0. */
@@ -151,7 +97,7 @@ export default registerPanel({
       <div class="row motion-timeline control-timeline">
         <button type="button" data-action="control-play" aria-pressed="false" disabled>${esc(t("motion.play"))}</button>
         <label class="control-time"><span>${esc(t("control.time"))}</span>
-          <input type="range" min="0" max="1" step="${OUTPUT_STEP}" value="0" data-control="time" disabled></label>
+          <input type="range" min="0" max="1" step="${runRules(ctx).outputStep}" value="0" data-control="time" disabled></label>
         <output data-part="control-time"></output>
       </div>
       <p class="hint" data-part="control-arms" hidden>${esc(t("control.arms"))}</p>
@@ -172,8 +118,8 @@ export default registerPanel({
     const { t, u, local, model } = ctx;
     const n = model.joints.length;
     const part = (name) => root.querySelector(`[data-part="${name}"]`);
-    const ref = referenceOf(ctx, local.home);
-    part("control-reference").textContent = t(ctx.state.motion ? "control.fromMotion" : "control.defaultReference", { duration: fmt(ref.duration, 2) });
+    const duration = ctx.state.motion?.duration ?? runRules(ctx).moveDuration;
+    part("control-reference").textContent = t(ctx.state.motion ? "control.fromMotion" : "control.defaultReference", { duration: fmt(duration, 2) });
     const status = part("control-status");
     const slider = root.querySelector('[data-control="time"]');
     const playButton = root.querySelector('[data-action="control-play"]');
@@ -206,10 +152,12 @@ export default registerPanel({
     const timeText = t("motion.at", { t: fmt(run.t[k], 2), total: fmt(run.t[run.samples - 1], 2) });
     slider.setAttribute("aria-valuetext", timeText);
     part("control-time").textContent = timeText;
-    const worstError = worst(run.error, n);
-    const finalError = Array.from(run.error.subarray((run.samples - 1) * n, run.samples * n), Math.abs);
-    const worstCommanded = worst(run.tauCommanded, n);
-    const worstApplied = worst(run.tauApplied, n);
+    // The run summed up by the core (Simulation::summary): the table's rows, the status line's worst.
+    const sum = run.summary;
+    const worstError = sum.worstError;
+    const finalError = sum.finalError;
+    const worstCommanded = sum.worstTauCommanded;
+    const worstApplied = sum.worstTauApplied;
     const now = Array.from(run.error.subarray(k * n, (k + 1) * n));
     const angle = (x, j) => (model.joints[j].type === "prismatic" ? `${num(u.len(x))} ${u.length}` : u.si ? `${num(x)} rad` : `${num(x * 180 / Math.PI)}°`);
     const row = (label, values, show) => `<tr><th scope="row">${label}</th>${values.map((x, j) => `<td>${show(x, j)}</td>`).join("")}</tr>`;
@@ -222,12 +170,11 @@ export default registerPanel({
       ${row(esc(t("control.errorFinal")), finalError, angle)}
       ${row(esc(t("control.tauCommanded")), worstCommanded, torque)}
       ${row(esc(t("control.tauApplied")), worstApplied, torque)}</tbody>`;
-    let contact = 0;
-    for (let s = 0; s < run.samples; s++) contact = Math.max(contact, Math.hypot(run.contactForce[3 * s], run.contactForce[3 * s + 1], run.contactForce[3 * s + 2]));
+    const contact = sum.maxContact;
     if (!local.error && !local.busy) {
-      const worstAll = Math.max(...worstError);
+      const worstAll = sum.worst.value;
       status.textContent = t("control.done", {
-        samples: run.samples, error: angle(worstAll, worstError.indexOf(worstAll)),
+        samples: run.samples, error: angle(worstAll, sum.worst.joint),
         contact: fmt(contact, 3), ms: fmt(local.ms, 0),
       });
       status.className = run.completed ? "status good" : "status warn";
@@ -278,7 +225,7 @@ export default registerPanel({
     const run = ctx.local?.run;
     const text = ctx.t(`control.kind.${c.controller}`);
     if (!run) return esc(text);
-    const worstAll = Math.max(...worst(run.error, ctx.model.joints.length));
+    const worstAll = run.summary.worst.value;
     // In the units the panel's table and status use.
     const shown = ctx.u?.si === false ? `${num(worstAll * 180 / Math.PI)}°` : `${num(worstAll)} rad`;
     return `${esc(text)} · ${esc(ctx.t("control.errorWorst"))}${ctx.t("colon")}<strong data-part="control-worst">${esc(shown)}</strong>`;
@@ -301,22 +248,22 @@ const warningText = (t, w) => t(`control.warning.${w.kind}`, { message: w.messag
 /** Runs the simulation in the extra package, then shows the arm at the run's end. */
 async function run(ctx) {
   const { local, t } = ctx;
-  const reference = referenceOf(ctx, local.home);
-  const spec = specOf(ctx, choicesOf(ctx), reference);
   stop(local);
   local.busy = true;
   local.error = null;
-  // The wall is drawn in the view (`state.wall`: its point and normal) from the run on.
-  ctx.set({ wall: spec.wall ? [...spec.wall.point, ...spec.wall.normal] : [] }, null);
   try {
     const arm = await extraRobot(JSON.stringify(ctx.model));
     const start = performance.now();
-    local.run = arm.simulate(spec);
+    // The run the core makes of the choices (page_state::Control::run_spec): the
+    // page's motion, else the default move from the pose the panel first saw.
+    local.run = arm.simulateControl(choicesOf(ctx), ctx.state.motion ?? null, local.home);
     local.ms = performance.now() - start;
     local.runs = (local.runs || 0) + 1;
   } catch (e) {
     local.error = t("control.failed", { message: String(e?.message || e) });
   }
+  // The wall is drawn in the view (`state.wall`: its point and normal) from the run on.
+  ctx.set({ wall: local.run?.wall ?? [] }, null);
   local.busy = false;
   const r = local.run;
   if (r && !local.error) ctx.set(instantOf(ctx, r, r.t[r.samples - 1]), "control");
