@@ -198,10 +198,16 @@ pub fn read_link(text: &str, model: &Model) -> Result<Motion, String> {
 }
 
 /// The motion of a widget's `motion` attribute: `KIND FROM... to TO... in T [s]`
-/// with joint values in `units`. (A spec's JSON, by URL, is the widget's to
-/// fetch and to write in these words: the first package holds no parser for it.)
+/// with joint values in `units`, or a spec's JSON `{ kind, from, to, duration }`
+/// in SI (what the widget fetched from the attribute's URL; other fields, an
+/// `arm.trajectory` spec's, are left to it).
 pub fn from_attribute(text: &str, units: Units, model: &Model) -> Result<Motion, String> {
     let text = text.trim();
+    if text.starts_with('{') {
+        let mut m = from_json(text, model)?;
+        m.fit(model)?;
+        return Ok(m);
+    }
     let mut m = {
         let form =
             "expected “KIND q… to q… in T s”, e.g. “quintic 0 0 0 0 0 to 0 60 -90 30 0 in 2 s”";
@@ -226,6 +232,32 @@ pub fn from_attribute(text: &str, units: Units, model: &Model) -> Result<Motion,
     };
     m.fit(model)?;
     Ok(m)
+}
+
+/// A motion from a spec's JSON `{ kind, from, to, duration }`, SI.
+fn from_json(text: &str, model: &Model) -> Result<Motion, String> {
+    let v: serde_json::Value = serde_json::from_str(text).map_err(|e| format!("not JSON ({e})"))?;
+    let n = model.dof();
+    let joints = |key: &str| -> Result<Vec<f64>, String> {
+        let values: Option<Vec<f64>> = v[key]
+            .as_array()
+            .filter(|a| a.len() == n)
+            .and_then(|a| a.iter().map(serde_json::Value::as_f64).collect());
+        values
+            .filter(|x| x.iter().all(|x| x.is_finite()))
+            .ok_or_else(|| format!("{key}: expected {n} numbers (SI)"))
+    };
+    let (Some(kind), Some(duration)) = (v["kind"].as_str(), v["duration"].as_f64()) else {
+        return Err("expected { kind, from, to, duration }".into());
+    };
+    Ok(Motion {
+        kind: kind.to_string(),
+        from: joints("from")?,
+        to: joints("to")?,
+        duration,
+        time: 0.0,
+        path: Vec::new(),
+    })
 }
 
 #[cfg(test)]
@@ -275,6 +307,37 @@ mod tests {
             ["motion.to: 4 values but littlera has 5 joints"]
         );
         assert!(s.motion.is_none());
+    }
+
+    #[test]
+    fn the_widget_reads_a_motion_spec_in_json_si() {
+        let arm = presets::littlera();
+        let json = r#"{ "kind": "quintic", "from": [0, 0, 0, 0, 0], "to": [0, 1, -1.5, 0.5, 0], "duration": 2, "samples": 51 }"#;
+        let m = from_attribute(json, Units::MmDeg, &arm).unwrap();
+        assert_eq!((m.kind.as_str(), m.duration), ("quintic", 2.0));
+        assert_eq!(
+            m.to,
+            vec![0.0, 1.0, -1.5, 0.5, 0.0],
+            "SI whatever the units"
+        );
+        for (text, why) in [
+            ("{ \"kind\": \"quintic\" ", "not JSON"),
+            (
+                r#"{ "kind": "quintic", "from": [0, 0], "to": [0, 0, 0, 0, 0], "duration": 1 }"#,
+                "from: expected 5 numbers (SI)",
+            ),
+            (
+                r#"{ "from": [0, 0, 0, 0, 0] }"#,
+                "expected { kind, from, to, duration }",
+            ),
+            (
+                r#"{ "kind": "spin", "from": [0, 0, 0, 0, 0], "to": [0, 0, 0, 0, 0], "duration": 1 }"#,
+                "motion.kind",
+            ),
+        ] {
+            let e = from_attribute(text, Units::MmDeg, &arm).unwrap_err();
+            assert!(e.contains(why), "{text}: {e}");
+        }
     }
 
     #[test]

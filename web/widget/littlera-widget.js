@@ -39,7 +39,7 @@ import "../ui/panels/fk.js";
 import "../ui/panels/ik.js";
 import "../ui/panels/rne.js";
 import "../ui/panels/control.js";
-import { motionWords } from "../ui/panels/motion.js";
+import "../ui/panels/motion.js";
 import "../ui/panels/check.js";
 import "../ui/panels/exercise.js";
 import { exerciseItems } from "../ui/panels/exercise.js";
@@ -324,12 +324,12 @@ class LittleraArm extends HTMLElement {
     // reader moved is not undone by another attribute changing).
     const attrs = {};
     for (const a of ATTRIBUTES) if (modelChanged || changed.has(a)) attrs[a] = this.getAttribute(a);
-    // A motion given by URL: its JSON spec (SI), fetched once per URL, in the attribute's words.
+    // A motion given by URL: its JSON spec (SI), fetched once per URL, read by the core.
     let fetchProblem = null;
     if (typeof attrs.motion === "string" && attrs.motion.trim() && !/^\s*(\{|[a-z]+\s)/i.test(attrs.motion)) {
       try {
         const json = await fetchModel(new URL(attrs.motion.trim(), document.baseURI).href);
-        attrs.motion = motionWords(json, this.model, this.attr("units") === "rad");
+        attrs.motion = json;
       } catch (e) {
         fetchProblem = `motion: ${attrs.motion.trim()}: ${e?.message || e}`;
         delete attrs.motion;

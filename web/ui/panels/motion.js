@@ -54,27 +54,6 @@ function instant(ctx, p, k) {
   };
 }
 
-/**
- * A JSON spec `{ kind, from, to, duration }` (SI, as `arm.trajectory` takes it;
- * a widget's `motion` URL) in the words of the `motion` attribute, in degrees
- * and millimetres or (`si`) radians and metres, for the core to read.
- */
-export function motionWords(json, model, si) {
-  let spec;
-  try {
-    spec = JSON.parse(json);
-  } catch (e) {
-    throw new Error(`not JSON (${e.message})`);
-  }
-  const n = model.joints.length;
-  const joints = (v, key) => {
-    if (!Array.isArray(v) || v.length !== n || !v.every(Number.isFinite)) throw new Error(`${key}: expected ${n} numbers (SI)`);
-    return v.map((x, i) => (si ? x : model.joints[i].type === "prismatic" ? x * 1000 : (x * 180) / Math.PI)).join(" ");
-  };
-  if (typeof spec?.kind !== "string" || !Number.isFinite(spec.duration)) throw new Error("expected { kind, from, to, duration }");
-  return `${spec.kind} ${joints(spec.from, "from")} to ${joints(spec.to, "to")} in ${spec.duration} s`;
-}
-
 /** A default end: each joint moved a little from `q`, inside its limits. */
 function nearbyEnd(ctx, q) {
   return q.map((x, i) => {
