@@ -98,18 +98,7 @@ fn main() {
             to_velocity: None,
         },
     );
-    let quintic = planned(
-        &arm,
-        Motion::Quintic {
-            from: from.clone(),
-            to: to.clone(),
-            duration,
-            from_velocity: None,
-            to_velocity: None,
-            from_acceleration: None,
-            to_acceleration: None,
-        },
-    );
+    let quintic = planned(&arm, Motion::quintic(from.clone(), to.clone(), duration));
     // The gravity share of joint 2's torque along the quintic: |g| / |tau| at each
     // sample, and the smallest; the mean of each part's size.
     let j = 1;
@@ -133,18 +122,7 @@ fn main() {
             / quintic.len() as f64
     };
     // The same move slowed to 2 s: the motion's terms fall as 1/T^2, gravity's stay.
-    let slow = planned(
-        &arm,
-        Motion::Quintic {
-            from: from.clone(),
-            to: to.clone(),
-            duration: 2.0,
-            from_velocity: None,
-            to_velocity: None,
-            from_acceleration: None,
-            to_acceleration: None,
-        },
-    );
+    let slow = planned(&arm, Motion::quintic(from.clone(), to.clone(), 2.0));
 
     // A Cartesian line between the same two poses' tool poses, against the
     // joint-space quintic: the tool's path, and what the joints do.

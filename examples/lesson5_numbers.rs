@@ -47,15 +47,11 @@ fn frequency(wn: f64) -> Gains {
 /// The quintic the figures follow, as the Control panel passes it: an
 /// `arm.trajectory` spec planned when the run starts.
 fn quintic(from: &[f64], to: &[f64], duration: f64) -> Reference {
-    Reference::Trajectory(Box::new(Plan::new(Motion::Quintic {
-        from: from.to_vec(),
-        to: to.to_vec(),
+    Reference::Trajectory(Box::new(Plan::new(Motion::quintic(
+        from.to_vec(),
+        to.to_vec(),
         duration,
-        from_velocity: None,
-        to_velocity: None,
-        from_acceleration: None,
-        to_acceleration: None,
-    })))
+    ))))
 }
 
 /// The largest difference between computed torque's commanded torques along `run`

@@ -33,15 +33,7 @@ static COUNTING: counting::Counting = counting::Counting;
 /// A quintic rest-to-rest move from `a` to `b` over `duration` s (Craig (7.19)),
 /// as issue 12's trajectory spec: 101 samples.
 fn quintic_plan(a: &[f64], b: &[f64], duration: f64) -> Plan {
-    Plan::new(Motion::Quintic {
-        from: a.to_vec(),
-        to: b.to_vec(),
-        duration,
-        from_velocity: None,
-        to_velocity: None,
-        from_acceleration: None,
-        to_acceleration: None,
-    })
+    Plan::new(Motion::quintic(a.to_vec(), b.to_vec(), duration))
 }
 
 /// That quintic as a reference, planned when the run starts.

@@ -34,15 +34,7 @@ static COUNTING: counting::Counting = counting::Counting;
 
 /// A quintic from `from` to `to`, at rest at both ends.
 fn quintic(from: &[f64], to: &[f64], duration: f64) -> Motion {
-    Motion::Quintic {
-        from: from.to_vec(),
-        to: to.to_vec(),
-        duration,
-        from_velocity: None,
-        to_velocity: None,
-        from_acceleration: None,
-        to_acceleration: None,
-    }
+    Motion::quintic(from.to_vec(), to.to_vec(), duration)
 }
 
 /// A pose and a motion from it for each preset: a start inside the limits,

@@ -217,15 +217,7 @@ pub fn reference(
                     (x + step).clamp(j.lower, j.upper)
                 })
                 .collect();
-            let plan = PlanSpec::new(Plan::Quintic {
-                from: home.to_vec(),
-                to: to.clone(),
-                duration,
-                from_velocity: None,
-                to_velocity: None,
-                from_acceleration: None,
-                to_acceleration: None,
-            });
+            let plan = PlanSpec::new(Plan::quintic(home.to_vec(), to.clone(), duration));
             (home.to_vec(), to, plan)
         }
     };

@@ -86,15 +86,7 @@ impl Motion {
                     duration,
                 }
             }
-            _ => Plan::Quintic {
-                from,
-                to,
-                duration,
-                from_velocity: None,
-                to_velocity: None,
-                from_acceleration: None,
-                to_acceleration: None,
-            },
+            _ => Plan::quintic(from, to, duration),
         })
     }
 
@@ -264,50 +256,6 @@ fn from_json(text: &str, model: &Model) -> Result<Motion, String> {
 mod tests {
     use super::*;
     use crate::model::presets;
-    use crate::page_state::PageState;
-
-    fn deg(v: &[f64]) -> Vec<f64> {
-        v.iter().map(|d| d.to_radians()).collect()
-    }
-
-    fn quintic() -> Motion {
-        Motion {
-            kind: "quintic".into(),
-            from: vec![0.0; 5],
-            to: deg(&[0.0, 60.0, -90.0, 30.0, 0.0]),
-            duration: 2.0,
-            time: 0.5,
-            path: vec![0.1, 0.0, 0.2, 0.12, 0.01, 0.19],
-        }
-    }
-
-    #[test]
-    fn the_time_stays_in_the_motion_and_the_ends_in_the_limits() {
-        let arm = presets::littlera();
-        let mut m = quintic();
-        m.time = 7.0;
-        m.from[1] = 100.0;
-        let problems = m.fit(&arm).unwrap();
-        assert_eq!(m.time, 2.0);
-        assert_eq!(m.from[1], arm.joints[1].upper);
-        assert_eq!(
-            problems,
-            ["motion.from[1]: outside joint 2's limits, moved to the nearest"]
-        );
-        let mut short = quintic();
-        short.to.pop();
-        assert_eq!(
-            short.fit(&arm).unwrap_err(),
-            "motion.to: 4 values but littlera has 5 joints"
-        );
-        let mut s = PageState::new("littlera", &arm);
-        s.motion = Some(short);
-        assert_eq!(
-            s.fit(&arm),
-            ["motion.to: 4 values but littlera has 5 joints"]
-        );
-        assert!(s.motion.is_none());
-    }
 
     #[test]
     fn the_widget_reads_a_motion_spec_in_json_si() {

@@ -537,3 +537,31 @@ fn a_motion_attribute_is_set_reported_and_removed() {
     attributes::apply(&mut s, &mut figure, &attrs(&[("motion", None)]), &arm);
     assert!(s.motion.is_none());
 }
+
+#[test]
+fn the_time_stays_in_the_motion_and_the_ends_in_the_limits() {
+    let arm = presets::littlera();
+    let mut m = quintic_motion();
+    m.time = 7.0;
+    m.from[1] = 100.0;
+    let problems = m.fit(&arm).unwrap();
+    assert_eq!(m.time, 2.0);
+    assert_eq!(m.from[1], arm.joints[1].upper);
+    assert_eq!(
+        problems,
+        ["motion.from[1]: outside joint 2's limits, moved to the nearest"]
+    );
+    let mut short = quintic_motion();
+    short.to.pop();
+    assert_eq!(
+        short.fit(&arm).unwrap_err(),
+        "motion.to: 4 values but littlera has 5 joints"
+    );
+    let mut s = PageState::new("littlera", &arm);
+    s.motion = Some(short);
+    assert_eq!(
+        s.fit(&arm),
+        ["motion.to: 4 values but littlera has 5 joints"]
+    );
+    assert!(s.motion.is_none());
+}

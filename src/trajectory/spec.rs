@@ -135,6 +135,21 @@ pub enum Motion {
 }
 
 impl Motion {
+    /// A quintic from rest at `from` to rest at `to` in `duration` s (Craig
+    /// (7.18)-(7.19) with zero velocities and accelerations at both ends).
+    #[must_use]
+    pub fn quintic(from: Vec<f64>, to: Vec<f64>, duration: f64) -> Motion {
+        Motion::Quintic {
+            from,
+            to,
+            duration,
+            from_velocity: None,
+            to_velocity: None,
+            from_acceleration: None,
+            to_acceleration: None,
+        }
+    }
+
     /// The kind's name in the API: `quintic cubic lspb spline line arc`.
     #[must_use]
     pub fn kind(&self) -> &'static str {

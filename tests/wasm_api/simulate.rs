@@ -43,15 +43,11 @@ fn quintic(arm: &Robot, a: &[f64], b: &[f64], duration: f64) -> (JsValue, Refere
     let core = trajectory::plan(
         &model,
         &mut Data::new(&model),
-        &trajectory::Spec::new(trajectory::Motion::Quintic {
-            from: a.to_vec(),
-            to: b.to_vec(),
+        &trajectory::Spec::new(trajectory::Motion::quintic(
+            a.to_vec(),
+            b.to_vec(),
             duration,
-            from_velocity: None,
-            to_velocity: None,
-            from_acceleration: None,
-            to_acceleration: None,
-        })
+        ))
         .with_samples(21),
     )
     .unwrap();
