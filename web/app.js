@@ -12,7 +12,8 @@ import { units } from "./ui/format.js";
 import { langOf, pickLang, translateStatic, translatorFor } from "./ui/i18n.js";
 import { resolveTheme, watchTheme } from "./ui/theme.js";
 import { packModel, unpackModel } from "./ui/link.js";
-import { PanelHost, patched } from "./ui/host.js";
+import { PanelHost } from "./ui/host.js";
+import { adopt as adoptArm, fitted } from "./ui/session.js";
 import { stepGroup } from "./ui/panels/rne.js";
 import { exerciseCode, exerciseItems } from "./ui/panels/exercise.js";
 
@@ -81,11 +82,7 @@ async function main() {
   let exerciseShown = null; // the exercise the page last opened its panel for
 
   function adopt(r, name) {
-    robot = r;
-    modelJson = r.toJson();
-    rules = new StateRules(modelJson, name);
-    model = r.model();
-    limits = r.limits();
+    ({ robot, modelJson, model, limits, rules } = adoptArm(mod, r, name));
     packed = name === "custom" ? packModel(modelJson) : null;
     page.robot = r;
   }
@@ -164,7 +161,7 @@ async function main() {
 
   /** The state a patch makes, fitted to the arm. */
   function set(patch, source) {
-    state = rules.fit(patched(state, patch)).state;
+    state = fitted(rules, state, patch);
     changed({ source });
   }
 

@@ -112,11 +112,23 @@ impl StateRules {
     #[wasm_bindgen(js_name = controlRun)]
     pub fn control_run() -> Result<JsValue, JsError> {
         use super::control as c;
-        let v = serde_json::json!({
-            "step": c::STEP, "outputStep": c::OUTPUT_STEP, "settle": c::SETTLE,
-            "moveAngle": c::DEFAULT_MOVE.0, "moveDuration": c::DEFAULT_MOVE.1,
-        });
-        v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        #[derive(Serialize)]
+        #[serde(rename_all = "camelCase")]
+        struct Run {
+            step: f64,
+            output_step: f64,
+            settle: f64,
+            move_angle: f64,
+            move_duration: f64,
+        }
+        let run = Run {
+            step: c::STEP,
+            output_step: c::OUTPUT_STEP,
+            settle: c::SETTLE,
+            move_angle: c::DEFAULT_MOVE.0,
+            move_duration: c::DEFAULT_MOVE.1,
+        };
+        run.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
             .map_err(|e| JsError::new(&e.to_string()))
     }
 

@@ -26,10 +26,12 @@
 // el.ready (a promise: the first frame, or the reason there is none), and a
 // `change` event, detail { q, qd, qdd, step, source }, when the reader moves something.
 
-import { runtime, stage, stats } from "./runtime.js";
+import { runtime, sheet, stage, stats, watch } from "./runtime.js";
 import { ViewParts } from "../ui/view.js";
 import { OrbitControls } from "../ui/orbit.js";
-import { PanelHost, patched } from "../ui/host.js";
+import { PanelHost } from "../ui/host.js";
+import { adopt, fitted } from "../ui/session.js";
+import { fetchText, loadRobot } from "./models.js";
 import { pickLang, translator, translatorFor } from "../ui/i18n.js";
 import { units } from "../ui/format.js";
 import { resolveTheme, watchTheme } from "../ui/theme.js";
@@ -62,53 +64,9 @@ const PANELS = {
   control: { name: "control", options: { runOnBuild: true }, always: { runOnBuild: true } },
 };
 
-// The one stylesheet (web/ui/style.css), fetched once and adopted by every widget.
-const sheet = fetch(new URL("../ui/style.css", import.meta.url))
-  .then((r) => r.text())
-  .then((css) => {
-    const s = new CSSStyleSheet();
-    s.replaceSync(css);
-    return s;
-  })
-  .catch(() => null);
-
-// Every widget's visibility from one observer, with a margin so the module and
-// the first frame are under way just before a widget scrolls in.
-let observer = null;
 const widgets = new Set();
-function watch(el) {
-  observer ||= new IntersectionObserver((entries) => {
-    for (const e of entries) e.target.visibilityChanged(e.isIntersecting);
-  }, { rootMargin: "150px 0px" });
-  observer.observe(el);
-}
 // "auto" follows the page: every widget looks again when the page's theme changes.
 watchTheme(() => widgets.forEach((w) => w.queueSync()));
-
-// A URDF imported once per URL and chain for every widget of the page (the
-// importer is in web/pkg-extra, loaded only for it: web/ui/urdf-import.js).
-const imports = new Map();
-function importModel(url, { base, tip, tool, "mesh-base": meshBase }) {
-  const key = JSON.stringify([url, base, tip, tool, meshBase]);
-  if (!imports.has(key)) {
-    imports.set(key, import("../ui/urdf-import.js").then(({ importUrdf, urlSource }) =>
-      importUrdf(urlSource(url, meshBase ?? null), { base, tip, tool })));
-    imports.get(key).catch(() => imports.delete(key));
-  }
-  return imports.get(key);
-}
-
-// Model JSON fetched once per URL for every widget of the page.
-const fetched = new Map();
-function fetchModel(url) {
-  if (!fetched.has(url)) {
-    fetched.set(url, fetch(url).then((r) => {
-      if (!r.ok) throw new Error(`HTTP ${r.status}`);
-      return r.text();
-    }));
-  }
-  return fetched.get(url);
-}
 
 class LittleraArm extends HTMLElement {
   static get observedAttributes() {
@@ -288,34 +246,25 @@ class LittleraArm extends HTMLElement {
     let exercise = null;
     let items = null; // exercise-items.js, fetched for an exercise only
     if (key !== this.modelName) {
-      let robot;
+      let loaded;
       try {
-        const { Robot } = this.rt.mod;
-        this.meshes = [];
         if (code) {
           items = await exerciseItems();
           exercise = items.decodeExercise(code);
-          robot = items.exerciseRobot(this.rt.mod, exercise).robot;
-        } else if (urdf) {
-          const r = await importModel(name, Object.fromEntries(URDF_ATTRIBUTES.map((a) => [a, this.attr(a) || undefined])));
-          this.meshes = r.meshes;
-          robot = Robot.fromJson(r.modelJson);
-        } else {
-          robot = Robot.presets().includes(name) ? Robot.preset(name)
-            : Robot.fromJson(await fetchModel(new URL(name, document.baseURI).href));
         }
+        const chain = urdf ? Object.fromEntries(URDF_ATTRIBUTES.map((a) => [a, this.attr(a) || undefined])) : null;
+        loaded = await loadRobot(this.rt.mod, { name, exercise, items, urdf: chain });
       } catch (e) {
         this.modelName = key;
         this.parts.showMessage(this.t("widget.badModel", { model: name, why: e?.message || String(e) }));
         this.resolveReady({ error: String(e?.message || e) });
         return;
       }
-      this.robotObj = robot;
+      this.meshes = loaded.meshes;
       this.modelName = key;
-      this.modelJson = robot.toJson();
-      this.model = robot.model();
-      this.limits = robot.limits();
-      this.rules = new this.rt.mod.StateRules(this.modelJson, robot.name);
+      const arm = adopt(this.rt.mod, loaded.robot, loaded.robot.name);
+      this.robotObj = arm.robot;
+      ({ modelJson: this.modelJson, model: this.model, limits: this.limits, rules: this.rules } = arm);
       this.state = null;
       this.camera = null;
       modelChanged = true;
@@ -328,7 +277,7 @@ class LittleraArm extends HTMLElement {
     let fetchProblem = null;
     if (typeof attrs.motion === "string" && attrs.motion.trim() && !/^\s*(\{|[a-z]+\s)/i.test(attrs.motion)) {
       try {
-        const json = await fetchModel(new URL(attrs.motion.trim(), document.baseURI).href);
+        const json = await fetchText(new URL(attrs.motion.trim(), document.baseURI).href);
         attrs.motion = json;
       } catch (e) {
         fetchProblem = `motion: ${attrs.motion.trim()}: ${e?.message || e}`;
@@ -346,7 +295,7 @@ class LittleraArm extends HTMLElement {
     if (this.pendingQ) {
       const q = this.pendingQ;
       this.pendingQ = null;
-      if (q.length === this.model.joints.length && q.every(Number.isFinite)) this.state = this.rules.fit(patched(this.state, { q })).state;
+      if (q.length === this.model.joints.length && q.every(Number.isFinite)) this.state = fitted(this.rules, this.state, { q });
       else this.problems.push(`setJoints: ${q.length} entries but ${this.robotObj.name} has ${this.model.joints.length} joints`);
     }
     if (exercise) {
@@ -366,7 +315,7 @@ class LittleraArm extends HTMLElement {
 
   /** A change from a panel or setJoints: fitted to the arm, then shown. */
   apply(patch, source = null) {
-    this.state = this.rules.fit(patched(this.state, patch)).state;
+    this.state = fitted(this.rules, this.state, patch);
     this.changed({});
     if (source) {
       const s = this.state;

@@ -10,10 +10,32 @@
 // page instead of one per widget, and widgets after the first start at once.
 // A widget's state (model, q, camera, size) is loaded into the viewer before its
 // frame; only widgets that changed and are on screen are drawn, a few per
-// animation frame, so a page with many widgets stays responsive.
+// animation frame, so a page with many widgets stays responsive. One stylesheet
+// and one visibility observer serve them all too.
 
 const PKG_WEBGPU = new URL("../pkg/littlera.js", import.meta.url);
 const PKG_WEBGL = new URL("../pkg-webgl/littlera.js", import.meta.url);
+
+// The one stylesheet (web/ui/style.css), fetched once and adopted by every widget.
+export const sheet = fetch(new URL("../ui/style.css", import.meta.url))
+  .then((r) => r.text())
+  .then((css) => {
+    const s = new CSSStyleSheet();
+    s.replaceSync(css);
+    return s;
+  })
+  .catch(() => null);
+
+// Every widget's visibility from one observer, with a margin so the module and
+// the first frame are under way just before a widget scrolls in.
+let observer = null;
+/** Tells `el` (its `visibilityChanged(on)`) when it comes near the screen or leaves it. */
+export function watch(el) {
+  observer ||= new IntersectionObserver((entries) => {
+    for (const e of entries) e.target.visibilityChanged(e.isIntersecting);
+  }, { rootMargin: "150px 0px" });
+  observer.observe(el);
+}
 
 /** Timings and counts, for tests and the curious (`customElements.get("littlera-arm").stats`). */
 export const stats = {
