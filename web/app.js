@@ -11,14 +11,12 @@ import { ViewParts } from "./ui/view.js";
 import { units } from "./ui/format.js";
 import { langOf, pickLang, translateStatic, translatorFor } from "./ui/i18n.js";
 import { resolveTheme, watchTheme } from "./ui/theme.js";
-import { packModel, unpackModel } from "./ui/link.js";
+import { exerciseCode, packModel, unpackModel } from "./ui/link.js";
 import { PanelHost } from "./ui/host.js";
 import { adopt as adoptArm, fitted } from "./ui/session.js";
 import { stepGroup } from "./ui/panels/rne.js";
-import { exerciseCode, exerciseItems } from "./ui/panels/exercise.js";
 
 const $ = (s) => document.querySelector(s);
-const TOGGLES = ["frames", "labels", "dh", "com", "grid", "rne"];
 
 // What tests and curious students can read: the state, the timings, errors.
 const page = (window.littlera = { ready: false, backend: null, viewError: null, perf: {} });
@@ -66,6 +64,8 @@ async function main() {
   }
   page.perf.moduleReady = performance.now();
   const { Robot, StateRules } = mod;
+  /** The view's toggles, the core's names (Toggles::NAMES), one switch each in index.html. */
+  const TOGGLES = StateRules.constants().toggles;
 
   // ---- the state -----------------------------------------------------------
   let robot = null; // the JS API's Robot
@@ -97,7 +97,8 @@ async function main() {
     let name;
     try {
       if (code !== null) {
-        items = await exerciseItems();
+        // The exercise module only for an exercise link: not part of the first load.
+        items = await (await import("./ui/panels/exercise.js")).exerciseItems();
         exercise = items.decodeExercise(code);
         ({ robot: r, name } = items.exerciseRobot(mod, exercise));
       } else if (src.problem) throw new Error(src.problem);

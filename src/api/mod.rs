@@ -281,34 +281,6 @@ impl Robot {
         to_js(&PRESETS)
     }
 
-    /// The ranges the core accepts in a model (SI; `src/model/validate.rs`), for a
-    /// form that checks a cell before the core does: `{ length, angle, mass,
-    /// inertia, gravity, drive }` (each the largest magnitude) and `minMass`.
-    #[wasm_bindgen(js_name = modelLimits, unchecked_return_type = "{ length: number; angle: number; mass: number; minMass: number; inertia: number; gravity: number; drive: number }")]
-    pub fn model_limits() -> Result<JsValue, Error> {
-        use crate::model::validate as v;
-        #[derive(serde::Serialize)]
-        #[serde(rename_all = "camelCase")]
-        struct Limits {
-            length: f64,
-            angle: f64,
-            mass: f64,
-            min_mass: f64,
-            inertia: f64,
-            gravity: f64,
-            drive: f64,
-        }
-        to_js(&Limits {
-            length: v::MAX_LENGTH,
-            angle: v::MAX_ANGLE,
-            mass: v::MAX_MASS,
-            min_mass: v::MIN_MASS,
-            inertia: v::MAX_INERTIA,
-            gravity: v::MAX_GRAVITY,
-            drive: v::MAX_DRIVE,
-        })
-    }
-
     /// A ready-made arm by name (one of `Robot.presets()`).
     pub fn preset(
         #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,

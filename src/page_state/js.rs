@@ -106,29 +106,73 @@ impl StateRules {
         })
     }
 
-    /// The Control panel's run, as the core makes it (`page_state::control`):
-    /// `{ step, outputStep, settle, moveAngle, moveDuration }` (s, rad), for the
-    /// panel's words and its time slider before a run.
-    #[wasm_bindgen(js_name = controlRun)]
-    pub fn control_run() -> Result<JsValue, JsError> {
+    /// The rules the panels carry, each defined once in the core: the state's
+    /// vocabularies (`toggles`, `Toggles::NAMES`; the Control panel's
+    /// `controllers`; the Motion panel's `motions`; `meshViews`; `themes`), the
+    /// Control panel's run (`controlRun`: `{ step, outputStep, settle, moveAngle,
+    /// moveDuration }`, s and rad, `page_state::control`) and the ranges a model's
+    /// cells take (`modelLimits`: `{ length, angle, mass, minMass, inertia,
+    /// gravity, drive }`, SI, `model::validate`), for a form that checks a cell
+    /// before the core does.
+    pub fn constants() -> Result<JsValue, JsError> {
         use super::control as c;
+        use crate::model::validate as v;
         #[derive(Serialize)]
         #[serde(rename_all = "camelCase")]
-        struct Run {
+        struct ControlRun {
             step: f64,
             output_step: f64,
             settle: f64,
             move_angle: f64,
             move_duration: f64,
         }
-        let run = Run {
-            step: c::STEP,
-            output_step: c::OUTPUT_STEP,
-            settle: c::SETTLE,
-            move_angle: c::DEFAULT_MOVE.0,
-            move_duration: c::DEFAULT_MOVE.1,
+        #[derive(Serialize)]
+        #[serde(rename_all = "camelCase")]
+        struct ModelLimits {
+            length: f64,
+            angle: f64,
+            mass: f64,
+            min_mass: f64,
+            inertia: f64,
+            gravity: f64,
+            drive: f64,
+        }
+        #[derive(Serialize)]
+        #[serde(rename_all = "camelCase")]
+        struct Constants {
+            toggles: &'static [&'static str],
+            controllers: &'static [&'static str],
+            motions: &'static [&'static str],
+            mesh_views: &'static [&'static str],
+            themes: &'static [&'static str],
+            control_run: ControlRun,
+            model_limits: ModelLimits,
+        }
+        let constants = Constants {
+            toggles: &super::Toggles::NAMES,
+            controllers: &c::CONTROLLERS,
+            motions: &super::motion::KINDS,
+            mesh_views: &super::MeshView::NAMES,
+            themes: &super::Theme::NAMES,
+            control_run: ControlRun {
+                step: c::STEP,
+                output_step: c::OUTPUT_STEP,
+                settle: c::SETTLE,
+                move_angle: c::DEFAULT_MOVE.0,
+                move_duration: c::DEFAULT_MOVE.1,
+            },
+            model_limits: ModelLimits {
+                length: v::MAX_LENGTH,
+                angle: v::MAX_ANGLE,
+                mass: v::MAX_MASS,
+                min_mass: v::MIN_MASS,
+                inertia: v::MAX_INERTIA,
+                gravity: v::MAX_GRAVITY,
+                drive: v::MAX_DRIVE,
+            },
         };
-        run.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        constants
+            .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
             .map_err(|e| JsError::new(&e.to_string()))
     }
 

@@ -16,7 +16,7 @@ import { Worker } from "node:worker_threads";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const pkg = path.resolve(process.env.LITTLERA_PKG ?? path.join(here, "../../web/pkg"));
-const { default: init, Robot } = await import(pathToFileURL(path.join(pkg, "littlera.js")).href);
+const { default: init, Robot, StateRules } = await import(pathToFileURL(path.join(pkg, "littlera.js")).href);
 await init({ module_or_path: await readFile(path.join(pkg, "littlera_bg.wasm")) });
 
 /** Asserts two numbers agree to `tol`. */
@@ -40,7 +40,7 @@ test("presets and the arm's description", () => {
   assert.deepEqual(Robot.presets(), ["littlera", "puma560", "stanford", "ur5e", "panda", "planar2r", "craig2r", "so101"]);
   // The core's model ranges, which the page's D-H grid checks a cell against
   // (src/model/validate.rs); a length of 1 km is the most a model takes.
-  assert.deepEqual(Robot.modelLimits(), { length: 1e3, angle: 1e3, mass: 1e6, minMass: 1e-6, inertia: 1e9, gravity: 1e3, drive: 1e9 });
+  assert.deepEqual(StateRules.constants().modelLimits, { length: 1e3, angle: 1e3, mass: 1e6, minMass: 1e-6, inertia: 1e9, gravity: 1e3, drive: 1e9 });
   assert.throws(() => Robot.fromJson(JSON.stringify({ ...JSON.parse(arm.toJson()), joints: JSON.parse(arm.toJson()).joints.map((j, k) => (k === 1 ? { ...j, a: 1001 } : j)) })), /joints\[1\]\.a/);
   assert.equal(arm.name, "littlera");
   assert.equal(arm.dof, 5);

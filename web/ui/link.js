@@ -1,7 +1,14 @@
 // A shared link's model, packed: the model's JSON compressed with the browser's
 // CompressionStream("deflate-raw") and written in base64url (RFC 4648 section 5),
 // so an edited 6-joint arm takes about a kilobyte of URL instead of several.
-// The rest of the link is written and read by the core (src/page_state/link.rs).
+// The rest of the link is written and read by the core (src/page_state/link.rs),
+// but for its exercise's code, which the page looks for before anything else.
+
+/** The `exercise=` code of a hash or an address, or null. */
+export function exerciseCode(hash) {
+  const m = /(?:^|[#?&])exercise=([^&#]*)/.exec(String(hash || ""));
+  return m ? decodeURIComponent(m[1]) : null;
+}
 
 /** The model JSON packed for a link. */
 export async function packModel(json) {

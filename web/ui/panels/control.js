@@ -23,14 +23,13 @@ import { esc, fmt, jointUnit, parseNumber, sig } from "../format.js";
 import { extraRobot } from "../extra.js";
 import { play, sampleAt, stop } from "../playback.js";
 
-const CONTROLLERS = ["none", "pd", "pd-gravity", "computed-torque", "impedance"];
 const DEFAULT = { controller: "computed-torque", naturalFrequency: 20, damping: 1, payload: 0, wall: false, controlRate: 0, time: 0 };
 
 /** The choices now: the state's, else the defaults. */
 const choicesOf = (ctx) => ({ ...DEFAULT, ...(ctx.state.control || {}) });
 
 /** The core's run of the panel (page_state::control): its step, sample spacing and default move. */
-const runRules = (ctx) => ctx.rules.constructor.controlRun();
+const runRules = (ctx) => ctx.rules.constructor.constants().controlRun;
 
 /** A number as shown: small ones (a tracking error of 1e-7) in powers of ten,
  * below 1e-12 (rounding) as 0. */
@@ -80,7 +79,7 @@ export default registerPanel({
       local.run = null;
       stop(local);
     }
-    const options = CONTROLLERS.map((k) => `<option value="${k}"${k === c.controller ? " selected" : ""}>${esc(t(`control.kind.${k}`))}</option>`).join("");
+    const options = ctx.rules.constructor.constants().controllers.map((k) => `<option value="${k}"${k === c.controller ? " selected" : ""}>${esc(t(`control.kind.${k}`))}</option>`).join("");
     const number = (key, value, unit) => `<label><span>${esc(t(`control.${key}`))}${unit ? ` (${esc(unit)})` : ""}</span>
       <input type="text" inputmode="decimal" size="6" data-control="${key}" value="${esc(String(value))}"></label>`;
     root.innerHTML = `<p class="hint">${esc(t("control.intro"))}</p>

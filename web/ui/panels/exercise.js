@@ -1,16 +1,10 @@
 // The exercise: the instructor's compose view, or the student's items (see
 // exercise-panel.js, fetched when the panel is shown or an exercise is open).
 // What a page must know at once stays here and in exercise-items.js (fetched
-// only for an exercise link): the code of a link, and hiding the open items'
-// answers before the panel's own code has arrived.
+// only for an exercise link): hiding the open items' answers before the
+// panel's own code has arrived. (A link's exercise code is ../link.js's.)
 
 import { courseworkStrings, lazyPanel } from "./coursework.js";
-
-/** The `exercise=` code of a hash or an address, or null. */
-export function exerciseCode(hash) {
-  const m = /(?:^|[#?&])exercise=([^&#]*)/.exec(String(hash || ""));
-  return m ? decodeURIComponent(m[1]) : null;
-}
 
 let items = null;
 let loadingItems = null;

@@ -20,9 +20,9 @@ const toSi = (u, kind, x) => ({ angle: u.fromAng, length: u.fromLen, inertia: u.
 const fromSi = (u, kind, x) => ({ angle: u.ang, length: u.len, inertia: u.inert }[kind] || ((v) => v))(x);
 const digits = (u, kind) => (kind === "inertia" ? (u.si ? 10 : 4) : kind === "mass" ? 4 : u.si ? 6 : 3);
 
-/** The range a cell's value must lie in (SI), or null: the core's own (Robot.modelLimits). */
+/** The range a cell's value must lie in (SI), or null: the core's own (StateRules.constants().modelLimits). */
 function rangeOf(ctx, kind) {
-  const limits = ctx.Robot.modelLimits();
+  const limits = ctx.rules.constructor.constants().modelLimits;
   if (kind === "length") return [-limits.length, limits.length];
   if (kind === "mass") return [-Infinity, limits.mass]; // a mass <= 0 is the core's to refuse
   if (kind === "inertia") return [-limits.inertia, limits.inertia];
