@@ -5,8 +5,8 @@
 //! it (through `kitnumbers.control()`), and `make test-lessons` fails when the
 //! committed lesson quotes a number the kit no longer gives.
 //!
-//! Each run is the one a lesson figure's widget makes: the spec the Control panel
-//! sends (web/ui/panels/control.js, `specOf`): RK4 at 1 ms, samples every 5 ms, the
+//! Each run is the one a lesson figure's widget makes: the Control panel's spec
+//! (`page_state::Control::spec`, which `arm.simulateControl` runs): RK4 at 1 ms, samples every 5 ms, the
 //! reference's duration plus 0.5 s, the gains from the natural frequency and damping
 //! ratio, a payload at the tool origin, and the wall half way along the tool's path,
 //! facing the start, 2000 N/m and 20 N s/m. So the figures' status lines show the

@@ -1265,6 +1265,35 @@ fn each_student_has_their_own_ik_target() {
         .check_for(&arm, &mut data, 0, &answer, None, "s2000")
         .unwrap();
     assert!(!theirs.all_right);
+    // Re-graded: s1001's branches handed in by s1001 are right; handed in by
+    // s2000, wrong and flagged as right for s1001's target.
+    let hand_in = |name: &str, id: &str| -> Result<HandIn, String> {
+        ex.hand_in(
+            name,
+            id,
+            "2026-12-25T10:00:00Z",
+            vec![Answered {
+                answer: rows.join("\n"),
+                options: json!({}),
+                outcome: Outcome::Right,
+            }],
+        )
+    };
+    let graded = ex.grade(
+        &arm,
+        &mut data,
+        &[hand_in("Ana", "s1001"), hand_in("Bo", "s2000")],
+    );
+    assert_eq!(graded[0].marks, [Mark::Right]);
+    assert_eq!(graded[1].marks, [Mark::Wrong]);
+    assert!(
+        graded[1]
+            .flags
+            .iter()
+            .any(|f| f == "item 1: right for Ana (s1001)'s variant, not their own"),
+        "{:?}",
+        graded[1].flags
+    );
     // One range per joint.
     let mut bad = json.clone();
     bad["variants"]["targetJoints"] = json!([[-0.2, 0.2], null]);

@@ -144,9 +144,10 @@ impl Exercise {
 
     /// Checks the answer to item `index` (from 0) as `arm.check` does, at the
     /// exercise's state for an item at its state. `robot` must be the
-    /// exercise's arm (`exercise.robot()`); `options` (units, theta, symbols)
-    /// are laid over the exercise's own, field by field. The report never
-    /// holds the kit's values (`expected` is null): they are the answers.
+    /// exercise's arm (`exercise.robot()`); `options` (units, theta, symbols, the
+    /// units of dynamics) are laid over the exercise's own, field by field. A
+    /// graded exercise's report never holds the kit's values (`expected` is
+    /// null): they are the answers; a practice one's (`graded: false`) does.
     #[wasm_bindgen(unchecked_return_type = "CheckReport")]
     pub fn check(
         &self,
@@ -255,8 +256,8 @@ impl Exercise {
 
     /// Student `id`'s target for item `k` (0-based), if it is an
     /// inverse-kinematics item: `{ mode, position (m), rpy (rad), axis }` (the
-    /// tool's z axis), moved by their variant's offset (the item's own for an
-    /// empty ID or an exercise without `targetOffset`); `null` for another item.
+    /// tool's z axis), drawn from their ID (the item's own for an empty ID or an
+    /// exercise without `targetJoints`); `null` for another item.
     #[wasm_bindgen(
         unchecked_return_type = "{ mode: string; position: number[]; rpy: number[]; axis: number[] } | null"
     )]

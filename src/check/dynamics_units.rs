@@ -428,13 +428,26 @@ pub fn right_in(
 /// The units a student may type after an entry's number, each spelling:
 /// longest first where one ends another (`N mm` before `N m`, `mm/s` before
 /// `m/s`); an inertia's with the power of length it is for.
-const TYPED: [(&str, Family, Unit, Option<u8>); 34] = [
+const TYPED: [(&str, Family, Unit, Option<u8>); 41] = [
     ("kgf·cm", Family::Torque, Unit::KilogramCentimetre, None),
     ("kgf cm", Family::Torque, Unit::KilogramCentimetre, None),
     ("kg·cm", Family::Torque, Unit::KilogramCentimetre, None),
+    ("kg.cm", Family::Torque, Unit::KilogramCentimetre, None),
     ("kg cm", Family::Torque, Unit::KilogramCentimetre, None),
     ("kgfcm", Family::Torque, Unit::KilogramCentimetre, None),
     ("kgcm", Family::Torque, Unit::KilogramCentimetre, None),
+    (
+        "kg·mm^2",
+        Family::Inertia,
+        Unit::KilogramMillimetreSquared,
+        Some(2),
+    ),
+    (
+        "kg mm2",
+        Family::Inertia,
+        Unit::KilogramMillimetreSquared,
+        Some(2),
+    ),
     (
         "kg·mm²",
         Family::Inertia,
@@ -451,6 +464,18 @@ const TYPED: [(&str, Family, Unit, Option<u8>); 34] = [
         "kg mm^2",
         Family::Inertia,
         Unit::KilogramMillimetreSquared,
+        Some(2),
+    ),
+    (
+        "kg·m^2",
+        Family::Inertia,
+        Unit::KilogramMetreSquared,
+        Some(2),
+    ),
+    (
+        "kg m2",
+        Family::Inertia,
+        Unit::KilogramMetreSquared,
         Some(2),
     ),
     (
@@ -509,10 +534,12 @@ const TYPED: [(&str, Family, Unit, Option<u8>); 34] = [
     ),
     ("mm/s", Family::Velocity, Unit::MillimetrePerSecond, None),
     ("m/s", Family::Velocity, Unit::MetrePerSecond, None),
+    ("N*mm", Family::Torque, Unit::NewtonMillimetre, None),
     ("N·mm", Family::Torque, Unit::NewtonMillimetre, None),
     ("N mm", Family::Torque, Unit::NewtonMillimetre, None),
     ("N.mm", Family::Torque, Unit::NewtonMillimetre, None),
     ("Nmm", Family::Torque, Unit::NewtonMillimetre, None),
+    ("N*m", Family::Torque, Unit::NewtonMetre, None),
     ("N·m", Family::Torque, Unit::NewtonMetre, None),
     ("N m", Family::Torque, Unit::NewtonMetre, None),
     ("N.m", Family::Torque, Unit::NewtonMetre, None),
@@ -535,6 +562,42 @@ const TYPED: [(&str, Family, Unit, Option<u8>); 34] = [
     ("N", Family::Force, Unit::Newton, None),
 ];
 
+/// Whether `head` ends with a number (`2.4`, `1e-3`) or a bracket, not a name
+/// that ends in digits (`qd1`): what a unit may follow.
+fn follows_value(head: &str) -> bool {
+    let Some(last) = head.chars().last() else {
+        return false;
+    };
+    if matches!(last, ')' | '}' | ']') {
+        return true;
+    }
+    // The number's mantissa and exponent, read backwards.
+    let bytes = head.as_bytes();
+    let mut k = bytes.len();
+    let digits = |k: &mut usize| {
+        let end = *k;
+        while *k > 0 && (bytes[*k - 1].is_ascii_digit() || bytes[*k - 1] == b'.') {
+            *k -= 1;
+        }
+        end - *k
+    };
+    if digits(&mut k) == 0 {
+        return false;
+    }
+    // An exponent: digits, a sign perhaps, an e, then the mantissa's digits.
+    let mut e = k;
+    if e > 0 && matches!(bytes[e - 1], b'+' | b'-') {
+        e -= 1;
+    }
+    if e > 0 && matches!(bytes[e - 1], b'e' | b'E') {
+        let mut m = e - 1;
+        if digits(&mut m) > 0 {
+            k = m;
+        }
+    }
+    k == 0 || !(bytes[k - 1].is_ascii_alphanumeric() || bytes[k - 1] == b'_')
+}
+
 /// A unit typed after an entry's number (`0.5685 N m`, `58 kg cm`, `2.4 N`,
 /// `9.81 m/s²`): the entry's text without it, and what to multiply its value by to
 /// have it in the units asked. `Ok(None)` if no unit is typed; an error names a
@@ -553,11 +616,7 @@ pub fn typed_unit(
         // A unit follows a number or a bracket, after a space or not (`2.4N`,
         // `(a + b) N`); `qd1 N` or `+ N` are no units.
         let head = before.trim_end();
-        let follows_value = head
-            .chars()
-            .last()
-            .is_some_and(|c| c.is_ascii_digit() || matches!(c, ')' | '}' | ']' | '.'));
-        if !follows_value {
+        if !follows_value(head) {
             continue;
         }
         let what = kind.family().map_or(
@@ -583,4 +642,42 @@ pub fn typed_unit(
         return Ok(Some((head.len(), ratio)));
     }
     Ok(None)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_unit_follows_a_number_or_a_bracket_not_a_name() {
+        for head in ["2.4", "1e-3", "2.5E+2", "(a + b)", "x]", "3 * 2"] {
+            assert!(follows_value(head), "{head}");
+        }
+        for head in ["qd1", "a_2", "+", "", "m2", "theta_1e3"] {
+            assert!(!follows_value(head), "{head}");
+        }
+        // Typed after a number, not after a name.
+        let units = DynamicsUnits::default();
+        assert!(typed_unit("2.4 N", Kind::Force, Units::Metre, &units)
+            .unwrap()
+            .is_some());
+        assert!(typed_unit("qd1 N", Kind::Force, Units::Metre, &units)
+            .unwrap()
+            .is_none());
+        // The spellings an option takes, typed after a number too.
+        for (text, kind) in [
+            ("2 N*m", Kind::Torque),
+            ("2 kg.cm", Kind::Torque),
+            ("0.01 kg m2", Kind::Inertia(2)),
+            ("0.01 kg·m^2", Kind::Inertia(2)),
+            ("3 mm/s2", Kind::Acceleration),
+        ] {
+            assert!(
+                typed_unit(text, kind, Units::Metre, &units)
+                    .unwrap()
+                    .is_some(),
+                "{text}"
+            );
+        }
+    }
 }

@@ -434,9 +434,14 @@ impl Exercise {
                     ));
                 }
             }
-            let at_state =
-                !self.items[k].symbolic && !matches!(self.items[k].quantity, Quantity::Ik(_));
-            if !at_state || self.variants.is_none() {
+            // What varies per student: the state of an item at the state, the
+            // target of an IK item (with `targetJoints`).
+            let varies = match (&self.items[k].quantity, &self.variants) {
+                (_, None) => false,
+                (Quantity::Ik(_), Some(v)) => v.target_joints.iter().any(Option::is_some),
+                (_, Some(v)) => !self.items[k].symbolic && v.varies_state(),
+            };
+            if !varies {
                 continue;
             }
             for &(row, h) in &wrong {

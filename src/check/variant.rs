@@ -53,7 +53,8 @@ const SEED_V1: &[u8] = b"littlera-variant/1\0";
 const SEED_TARGET_V1: &[u8] = b"littlera-variant-target/1\0";
 
 impl Variants {
-    /// Reads `{ q?, qd?, qdd? }`, each an array of `[lo, hi]` or `null` per joint.
+    /// Reads `{ q?, qd?, qdd?, targetJoints? }`, each an array of `[lo, hi]` or
+    /// `null` per joint.
     pub fn read(v: &Value, place: &str, model: &Model) -> Result<Variants, String> {
         let o = Object::read(v, place, &["q", "qd", "qdd", "targetJoints"])?;
         let n = model.dof();

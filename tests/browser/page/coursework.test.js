@@ -588,6 +588,14 @@ for (const backend of BACKENDS) {
       const a = await asStudent("s1001");
       const b = await asStudent("s1002");
       assert.notEqual(a, b);
+      // Revealed: the branches of s1002's own target (their first branch's tool point is it).
+      const li = page.locator("#exercise-body li.exercise-item").first();
+      await li.locator('button[data-action="reveal"]').click();
+      await li.locator('[data-part="revealed-value"]').waitFor();
+      const first = await li.locator('[data-part="revealed-value"] tr').first().locator("td").evaluateAll((tds) => tds.map((td) => Number(td.dataset.value)));
+      const reached = await page.evaluate((q) => { const T = window.littlera.robot.fk(q).tool; return [T[3], T[7], T[11]].map((x) => x * 1000); }, first);
+      const shown = b.match(/\(([^)]+)\) mm/)[1].split(",").map(Number);
+      reached.forEach((x, i) => assert.ok(Math.abs(x - shown[i]) < 0.01, `tool ${i}: ${x} mm vs the target's ${shown[i]} mm`));
       assert.match(a, /^Target: the tool at \(-?[\d.]+, -?[\d.]+, -?[\d.]+\) mm\.$/);
       await page.reload();
       await page.waitForFunction(() => window.littlera?.ready);

@@ -108,10 +108,27 @@ function progress(ctx) {
 function checkItem(ctx, ex, robot, li, k) {
   const item = ctx.local.items[k];
   const { text, options } = readForm(li);
-  const report = ex.check(robot, k, text, options, ctx.local.studentId || undefined);
+  const report = ex.check(robot, k, text, overExercise(options, ctx.local.desc), ctx.local.studentId || undefined);
   item.report = reportHtml(report, ctx.t);
   li.querySelector('[data-part="report"]').innerHTML = item.report;
   return report.allRight;
+}
+
+/** The options that say the units of dynamics (src/check/dynamics_units.rs). */
+const UNIT_KEYS = ["velocity", "acceleration", "force", "torque", "inertia"];
+
+/** The exercise's own units of dynamics (those its options give). */
+const pickUnits = (options = {}) => Object.fromEntries(UNIT_KEYS.filter((key) => options[key]).map((key) => [key, options[key]]));
+
+/**
+ * A form's options over the exercise's: where the student left the units of
+ * dynamics at the exercise's choice, the exercise's own stay (its velocity,
+ * acceleration and inertia units as it set them, not the form's reading of the
+ * torque's choice).
+ */
+function overExercise(options, desc) {
+  if (effortsOf(options) !== effortsOf(desc.options)) return options;
+  return Object.fromEntries(Object.entries(options).filter(([key]) => !UNIT_KEYS.includes(key)));
 }
 
 /** The items still open (neither checked right nor revealed). */
@@ -368,7 +385,9 @@ function reopenAtState(root, ctx) {
   const { local } = ctx;
   local.items.forEach((item, k) => {
     const asked = local.desc.items[k];
-    if (item.status !== "right" || isSymbolic(asked, local.desc) || asked.quantity.kind === "ik") return;
+    // An IK item is asked at the student's own target where targets vary; any other, at their state.
+    const ik = asked.quantity.kind === "ik";
+    if (item.status !== "right" || (ik ? !local.desc.variants?.targetJoints : isSymbolic(asked, local.desc) || !local.desc.variants?.q && !local.desc.variants?.qd && !local.desc.variants?.qdd)) return;
     item.status = "open";
     item.report = "";
     const report = root.querySelector(`li[data-item="${k}"] [data-part="report"]`);
@@ -383,8 +402,8 @@ function handIn(root, ctx, ex) {
   const items = local.items.map((i) => ({
     answer: i.form?.text ?? "", units: i.form?.units ?? "", theta: i.form?.theta ?? "",
     ...symbolsOf(i.form?.symbols),
-    // A form kept from before the kit offered torque units: the exercise's own.
-    ...(i.form?.efforts === undefined ? {} : effortOptions(i.form.efforts)), outcome: i.status,
+    // A form kept from before the kit offered torque units, or left at the exercise's choice: the exercise's own.
+    ...(i.form?.efforts === undefined ? {} : overExercise(effortOptions(i.form.efforts), local.desc)), outcome: i.status,
   }));
   return ex.handIn(local.student, local.studentId ?? "", new Date().toISOString(), items);
 }
@@ -441,11 +460,16 @@ function revealedHtml(ctx, item, robot, ex) {
   const s = isSymbolic(item, ctx.local.desc) || !ctx.local.desc.state ? ctx.state : ex.variant(ctx.local.studentId || "");
   const state = { q: s.q, qd: s.qd ?? ctx.state.qd, qdd: s.qdd ?? ctx.state.qdd };
   const units = ctx.local.desc.options?.units ?? "m";
-  // The checker's own expected values: an answer of zeros, checked at that one state.
-  const efforts = effortOptions(effortsOf(ctx.local.desc.options));
-  const probe = robot.check(item.quantity, "0", { state, units, ...efforts });
+  // The checker's own expected values: an answer of zeros, checked at that one
+  // state, in the exercise's own units, for what the student is asked (an IK
+  // item at their own target).
+  const efforts = pickUnits(ctx.local.desc.options);
+  const k = ctx.local.desc.items.indexOf(item);
+  const target = item.quantity.kind === "ik" && k >= 0 ? ex.target(k, ctx.local.studentId || "") : null;
+  const quantity = target ? { kind: "ik", target: { mode: target.mode, position: target.position, rpy: target.rpy } } : item.quantity;
+  const probe = robot.check(quantity, "0", { state, units, ...efforts });
   const answer = Array.from({ length: probe.rows }, () => Array(probe.cols).fill(0));
-  const report = robot.check(item.quantity, answer, { state, units, ...efforts, tolerance: 1e-9 });
+  const report = robot.check(quantity, answer, { state, units, ...efforts, tolerance: 1e-9 });
   const rows = [];
   for (let r = 1; r <= report.rows; r++) {
     const cells = [];

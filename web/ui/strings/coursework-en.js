@@ -71,7 +71,7 @@ const en = {
   "exercise.vary": "Each student's own q and IK targets: the joints' now, ±",
   "exercise.base": "The kit's address for the link",
   "exercise.classTitle": "A class: variants, hand-ins, the gradebook",
-  "exercise.honesty": "What this page can and cannot prevent: a check never shows the kit's value, a revealed item never counts, and an open item's values " +
+  "exercise.honesty": "What this page can and cannot prevent: in a graded exercise a check never shows the kit's value, a revealed item never counts, and an open item's values " +
     "are hidden in every panel. But the page holds no secret: a student who reads its source, or opens the kit without the exercise, can compute any answer, " +
     "and a code can be forged. So grade the hand-ins: their answers are checked again here, at each student's own variant, and grading flags an edited code, " +
     "an item claimed right that is not, the same wrong answer in two hand-ins, and an answer right only for another student's variant.",

@@ -108,7 +108,7 @@ const en = {
   "model.loaded": ({ what }) => `Loaded ${what}.`,
   "model.notApplied": ({ problems }) =>
     `Not applied: ${problems}. The view and the numbers show the last good model.`,
-  "model.outOfRange": ({ value, lo, hi, unit }) => `${value} ${unit} is outside ${lo} to ${hi} ${unit} (an arm up to 100 m)`,
+  "model.outOfRange": ({ value, lo, hi, unit }) => `${value} ${unit} is outside ${lo} to ${hi} ${unit} (the core's range)`,
   "model.limitsCrossed": ({ lower, upper }) => `the lower limit ${lower} is above the upper limit ${upper}`,
   "model.dhCaptionHtml": ({ modified }) =>
     `D-H table (${modified ? "modified, Craig (3.6)" : "standard"}), row i. The joint variable adds to ` +

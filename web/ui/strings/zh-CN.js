@@ -94,7 +94,7 @@ const zh = {
   "model.pasted": "粘贴的 JSON",
   "model.loaded": ({ what }) => `已载入：${what}。`,
   "model.notApplied": ({ problems }) => `未应用：${problems}。视图和数值仍为上一个有效的模型。`,
-  "model.outOfRange": ({ value, lo, hi, unit }) => `${value} ${unit} 超出 ${lo} 至 ${hi} ${unit} 的范围（机械臂不超过 100 m）`,
+  "model.outOfRange": ({ value, lo, hi, unit }) => `${value} ${unit} 超出 ${lo} 至 ${hi} ${unit} 的范围（核心允许的范围）`,
   "model.limitsCrossed": ({ lower, upper }) => `下限 ${lower} 大于上限 ${upper}`,
   "model.dhCaptionHtml": ({ modified }) =>
     `D-H 参数表（${modified ? "改进型，Craig (3.6)" : "标准型"}），第 i 行。关节变量加到 ` +
