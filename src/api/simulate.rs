@@ -139,16 +139,7 @@ impl Robot {
     ) -> Result<JsValue, Error> {
         // 1. The spec, read into Rust values.
         let spec = read_spec(&self.model, &spec)?;
-        // 2. The run: the core makes its own plant and controller models (a
-        // payload changes the plant), so it needs no scratch space of the Robot's.
-        let run = simulate(&self.model, &spec).map_err(fail)?;
-        // 3. The answer, checked finite and written.
-        for (key, series) in series(&run) {
-            finite("simulate", series.iter().copied(), |i| {
-                format!("{key}[{i}]")
-            })?;
-        }
-        answer(&run, &spec, &self.model)
+        run_answer(&self.model, &spec, "simulate")
     }
 
     /// The Control panel's run (`page_state::Control::run_spec`): the panel's
@@ -181,13 +172,7 @@ impl Robot {
         let spec = control
             .run_spec(&self.model, motion.as_ref(), &home)
             .map_err(fail)?;
-        let run = simulate(&self.model, &spec).map_err(fail)?;
-        for (key, series) in series(&run) {
-            finite("simulateControl", series.iter().copied(), |i| {
-                format!("{key}[{i}]")
-            })?;
-        }
-        answer(&run, &spec, &self.model)
+        run_answer(&self.model, &spec, "simulateControl")
     }
 
     /// Statics (Craig 5.9): the joint torques `tau = J^T F` that let the tool
@@ -757,6 +742,18 @@ struct Header<'a> {
     summary: crate::simulation::Summary,
     /// The wall, if the spec has one: its point and its normal (base frame).
     wall: Option<[f64; 6]>,
+}
+
+/// Runs `spec` and writes its answer, every series checked finite (`what`, the
+/// method, names a series that is not). The core makes its own plant and
+/// controller models (a payload changes the plant), so no scratch space of the
+/// Robot's is needed.
+fn run_answer(model: &Model, spec: &Spec, what: &str) -> Result<JsValue, Error> {
+    let run = simulate(model, spec).map_err(fail)?;
+    for (key, series) in series(&run) {
+        finite(what, series.iter().copied(), |i| format!("{key}[{i}]"))?;
+    }
+    answer(&run, spec, model)
 }
 
 /// The answer object: the series as `Float64Array`s, the rest plain values.

@@ -18,3 +18,11 @@ export function adopt(mod, robot, name) {
 
 /** The state a patch makes, fitted to the arm by its rules. */
 export const fitted = (rules, state, patch) => rules.fit(patched(state, patch)).state;
+
+/** The core's constants for the panels (`StateRules.constants()`), read once per package. */
+const constantsCache = new WeakMap();
+export function coreConstants(rules) {
+  const kind = rules.constructor;
+  if (!constantsCache.has(kind)) constantsCache.set(kind, kind.constants());
+  return constantsCache.get(kind);
+}

@@ -22,6 +22,7 @@ import { registerPanel } from "./index.js";
 import { esc, fmt, jointUnit, parseNumber, sig } from "../format.js";
 import { extraRobot } from "../extra.js";
 import { play, sampleAt, stop } from "../playback.js";
+import { coreConstants } from "../session.js";
 
 const DEFAULT = { controller: "computed-torque", naturalFrequency: 20, damping: 1, payload: 0, wall: false, controlRate: 0, time: 0 };
 
@@ -29,7 +30,7 @@ const DEFAULT = { controller: "computed-torque", naturalFrequency: 20, damping: 
 const choicesOf = (ctx) => ({ ...DEFAULT, ...(ctx.state.control || {}) });
 
 /** The core's run of the panel (page_state::control): its step, sample spacing and default move. */
-const runRules = (ctx) => ctx.rules.constructor.constants().controlRun;
+const runRules = (ctx) => coreConstants(ctx.rules).controlRun;
 
 /** A number as shown: small ones (a tracking error of 1e-7) in powers of ten,
  * below 1e-12 (rounding) as 0. */
@@ -79,7 +80,7 @@ export default registerPanel({
       local.run = null;
       stop(local);
     }
-    const options = ctx.rules.constructor.constants().controllers.map((k) => `<option value="${k}"${k === c.controller ? " selected" : ""}>${esc(t(`control.kind.${k}`))}</option>`).join("");
+    const options = coreConstants(ctx.rules).controllers.map((k) => `<option value="${k}"${k === c.controller ? " selected" : ""}>${esc(t(`control.kind.${k}`))}</option>`).join("");
     const number = (key, value, unit) => `<label><span>${esc(t(`control.${key}`))}${unit ? ` (${esc(unit)})` : ""}</span>
       <input type="text" inputmode="decimal" size="6" data-control="${key}" value="${esc(String(value))}"></label>`;
     root.innerHTML = `<p class="hint">${esc(t("control.intro"))}</p>

@@ -12,6 +12,7 @@ import { registerPanel } from "./index.js";
 import { esc, fieldText, fmt, parseNumber, sub } from "../format.js";
 import { math, matrix, mi, mn, mo, mrow, pre } from "../mathml.js";
 import { transformCells } from "./dh.js";
+import { coreConstants } from "../session.js";
 import { listenUrdf, urdfSection } from "../urdf-section.js";
 
 const INERTIA = ["ixx", "iyy", "izz", "ixy", "ixz", "iyz"];
@@ -20,9 +21,9 @@ const toSi = (u, kind, x) => ({ angle: u.fromAng, length: u.fromLen, inertia: u.
 const fromSi = (u, kind, x) => ({ angle: u.ang, length: u.len, inertia: u.inert }[kind] || ((v) => v))(x);
 const digits = (u, kind) => (kind === "inertia" ? (u.si ? 10 : 4) : kind === "mass" ? 4 : u.si ? 6 : 3);
 
-/** The range a cell's value must lie in (SI), or null: the core's own (StateRules.constants().modelLimits). */
+/** The range a cell's value must lie in (SI), or null: the core's own (StateRules.constants().modelLimits, read once). */
 function rangeOf(ctx, kind) {
-  const limits = ctx.rules.constructor.constants().modelLimits;
+  const limits = coreConstants(ctx.rules).modelLimits;
   if (kind === "length") return [-limits.length, limits.length];
   if (kind === "mass") return [-Infinity, limits.mass]; // a mass <= 0 is the core's to refuse
   if (kind === "inertia") return [-limits.inertia, limits.inertia];

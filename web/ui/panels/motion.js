@@ -18,6 +18,7 @@ import { heading, registerPanel } from "./index.js";
 import { esc, fieldText, fmt, jointUnit, parseNumber, sig, sub } from "../format.js";
 import { extraRobot } from "../extra.js";
 import { play, sampleAt, stop } from "../playback.js";
+import { coreConstants } from "../session.js";
 
 /** Samples of a planned motion, both ends counted (the timeline's steps + 1). */
 const SAMPLES = 201;
@@ -83,7 +84,7 @@ export default registerPanel({
   build(root, ctx) {
     const { t, local, options } = ctx;
     const editor = options.editor !== false;
-    const kinds = ctx.rules.constructor.constants().motions.map((k) => `<option value="${k}">${esc(t(`motion.kind.${k}`))}</option>`).join("");
+    const kinds = coreConstants(ctx.rules).motions.map((k) => `<option value="${k}">${esc(t(`motion.kind.${k}`))}</option>`).join("");
     const joints = ctx.model.joints.map((j, i) => `<option value="${i}">${esc(t("motion.joint", { i: i + 1 }))}</option>`).join("");
     const units = ctx.model.joints.map((j) => jointUnit(ctx.u, j.type).unit);
     const unitText = [...new Set(units)].join(", ");
